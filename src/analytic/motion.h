@@ -1,0 +1,55 @@
+#pragma once
+// Prescribed actuator motions: the position of a 1D paddle s(t) [m], or the
+// intrinsic rotation of an edge mu(t) [rad] (positive closes the wedge, see
+// docs/theory-notes.md, "Conventions"). Models ask a motion for its value and
+// first two derivatives; root finders also need the longest time step over which
+// the motion is smooth enough to be sampled without missing a crossing.
+
+#include <memory>
+
+namespace wiper::analytic {
+
+struct MotionSample {
+  double position = 0;      // s [m] or mu [rad]
+  double velocity = 0;      // per second
+  double acceleration = 0;  // per second squared
+};
+
+class Motion {
+ public:
+  virtual ~Motion() = default;
+  virtual MotionSample at(double t_s) const = 0;
+  // A time step short enough that the motion is close to quadratic over it; the
+  // event finders sample the gap function at this step (or finer).
+  virtual double sampling_step_s() const = 0;
+};
+
+// offset + amplitude * sin(omega t + phase): (3.7) for the paddle, (6.62) for the
+// edges (with offset = -amplitude sin(phase of impact) so that mu* = 0).
+class SinusoidalMotion final : public Motion {
+ public:
+  SinusoidalMotion(double amplitude, double omega_radps, double phase_rad = 0.0,
+                   double offset = 0.0);
+  MotionSample at(double t_s) const override;
+  double sampling_step_s() const override;
+  double amplitude() const { return amplitude_; }
+  double omega_radps() const { return omega_; }
+  double phase_rad() const { return phase_; }
+  double offset() const { return offset_; }
+
+ private:
+  double amplitude_, omega_, phase_, offset_;
+};
+
+// A motion that stays at `position` (an unactuated edge or paddle).
+class FixedMotion final : public Motion {
+ public:
+  explicit FixedMotion(double position = 0.0) : position_(position) {}
+  MotionSample at(double) const override { return {position_, 0.0, 0.0}; }
+  double sampling_step_s() const override;
+
+ private:
+  double position_;
+};
+
+}  // namespace wiper::analytic

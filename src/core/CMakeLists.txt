@@ -1,0 +1,12 @@
+# wiper_core: the vocabulary shared by every library (units, errors, version).
+# Depends on nothing of ours.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
+add_library(wiper_core
+  parameter_error.cc
+  units.cc
+)
+target_include_directories(wiper_core PUBLIC
+  ${PROJECT_SOURCE_DIR}/src
+  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(wiper_core PUBLIC Eigen3::Eigen)
+wiper_configure_target(wiper_core)

@@ -1,0 +1,21 @@
+# One test program per source file under test, each registered with a label:
+#   unit  fast checks of one piece (default run)
+#   e2e   the wiper program end to end (default run)
+#   long  reproductions that take minutes (ctest -L long; excluded by default)
+include(GoogleTest)
+
+function(wiper_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  wiper_configure_target(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB analytic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analytic/*_test.cc)
+foreach(source ${analytic_tests})
+  get_filename_component(stem ${source} NAME_WE)
+  wiper_add_test(analytic_${stem} LABEL unit SOURCES ${source} LIBS wiper_analytic)
+endforeach()
+
+add_subdirectory(cli)

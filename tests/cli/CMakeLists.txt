@@ -1,0 +1,10 @@
+# End-to-end checks of the wiper program: exit codes, messages, files written.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(source ${cli_tests})
+  get_filename_component(stem ${source} NAME_WE)
+  wiper_add_test(cli_${stem} LABEL e2e SOURCES ${source} LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(cli_${stem} PRIVATE
+    WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
+    WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(cli_${stem} wiper)
+endforeach()
