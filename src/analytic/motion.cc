@@ -27,4 +27,8 @@ double SinusoidalMotion::sampling_step_s() const {
 
 double FixedMotion::sampling_step_s() const { return std::numeric_limits<double>::infinity(); }
 
+double ConstantRateMotion::sampling_step_s() const {
+  return std::numeric_limits<double>::infinity();
+}
+
 }  // namespace wiper::analytic

@@ -52,4 +52,16 @@ class FixedMotion final : public Motion {
   double position_;
 };
 
+// position = rate * t: an edge pushed at constant speed. Under the map B only
+// the speed at impact matters, so this realises (6.24)'s prescribed edge speeds.
+class ConstantRateMotion final : public Motion {
+ public:
+  explicit ConstantRateMotion(double rate) : rate_(rate) {}
+  MotionSample at(double t_s) const override { return {rate_ * t_s, rate_, 0.0}; }
+  double sampling_step_s() const override;
+
+ private:
+  double rate_;
+};
+
 }  // namespace wiper::analytic

@@ -1,6 +1,6 @@
 # The wiper program: the only place that sees every library.
-add_executable(wiper
-  main.cc
-)
-target_link_libraries(wiper PRIVATE wiper_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(wiper ${cli_sources})
+target_link_libraries(wiper PRIVATE wiper_analytic wiper_report CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 wiper_configure_target(wiper)

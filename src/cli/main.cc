@@ -1,11 +1,42 @@
-#include <CLI/CLI.hpp>
+// The wiper program. Every subcommand parses its options, validates them
+// (refusing bad input with exit code 2 before anything runs), then runs.
 
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <iostream>
+
+#include "cli/analytic_command.h"
+#include "cli/exit_codes.h"
+#include "core/parameter_error.h"
 #include "core/version.h"
+#include "report/atomic_file.h"
 
 int main(int argc, char** argv) {
+  using namespace wiper::cli;
   CLI::App app{"wiper: simulator of the Wiper impact-juggling robot and its analytic models"};
   app.set_version_flag("--version", wiper::kVersion);
   app.require_subcommand(1);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  std::function<int()> action;
+  register_analytic_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and the usage hint
+    return kExitInvalidInput;
+  }
+  try {
+    return action ? action() : kExitOk;
+  } catch (const wiper::ParameterError& e) {
+    std::cerr << "wiper: error: " << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const wiper::report::OutputError& e) {
+    std::cerr << "wiper: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
 }

@@ -1,0 +1,265 @@
+#include "analytic/wedge_orbits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "analytic/root_finding.h"
+#include "core/parameter_error.h"
+#include "core/units.h"
+
+namespace wiper::analytic {
+
+namespace {
+
+// An arccos argument computed from a formula may exceed 1 by rounding at the
+// existence limit; clip within this margin, refuse beyond it (theory notes).
+constexpr double kArccosMargin = 1e-9;
+
+std::string label_text(OrbitLabel label) {
+  return "(n, m) = (" + std::to_string(label.n) + ", " + std::to_string(label.m) + ")";
+}
+
+// (6.24), intrinsic: the edge speed that turns the incoming normal speed
+// `Vn_in` into the outgoing `Vn_out`.
+double sustaining_edge_speed(double Vn_out, double Vn_in, double e) {
+  return (Vn_out - e * Vn_in) / (1.0 + e);
+}
+
+double wrap_to_pi(double angle) { return std::remainder(angle, 2.0 * kPi); }
+
+struct PhaseCosines {
+  double right = 0, left = 0;
+};
+
+// cos(phi) at each impact for the edge speeds of `kin`: the right edge's
+// intrinsic speed is A omega cos(phi_r), the left's -A omega cos(phi_l)
+// (see the motions in wedge_orbits.h). Rotational: S_dot = R mu_dot / alpha
+// (6.59); linear: S_dot = s_dot / sin(theta) (6.1).
+PhaseCosines phase_cosines(const WedgeModel& model, Actuation actuation,
+                           const OrbitKinematics& kin, double amplitude) {
+  const double gain = actuation == Actuation::kRotational
+                          ? model.alpha() / (kin.R * amplitude * kin.omega_radps)
+                          : std::sin(model.theta_rad) / (amplitude * kin.omega_radps);
+  return {gain * kin.edge_speed_right, -gain * kin.edge_speed_left};
+}
+
+bool arccos_domain(double c) { return std::abs(c) <= 1.0 + kArccosMargin; }
+double clipped_acos(double c) { return std::acos(std::clamp(c, -1.0, 1.0)); }
+
+// Decelerating branches: the right edge's intrinsic acceleration
+// -A omega^2 sin(phi_r) and the left's +A omega^2 sin(phi_l) are negative.
+double right_phase(const PhaseCosines& c) { return clipped_acos(c.right); }
+double left_phase(const PhaseCosines& c) { return -clipped_acos(c.left); }
+
+// The phase relation behind (6.52), with the branches chosen: the left impact
+// happens (2m - 1) rho half-periods after the right one.
+double phase_mismatch(const PhaseCosines& c, OrbitLabel label, double rho) {
+  return wrap_to_pi(right_phase(c) + (2 * label.m - 1) * rho * kPi - left_phase(c));
+}
+
+double solve_rho(const WedgeModel& model, Actuation actuation, OrbitLabel label, double amplitude,
+                 double omega) {
+  const double rho_max = 2.0 * label.n / (2 * label.m - 1);
+  auto mismatch = [&](double rho) {
+    const OrbitKinematics kin = orbit_kinematics(model, label, omega, rho);
+    const PhaseCosines c = phase_cosines(model, actuation, kin, amplitude);
+    if (!arccos_domain(c.right) || !arccos_domain(c.left))
+      return std::numeric_limits<double>::quiet_NaN();
+    return phase_mismatch(c, label, rho);
+  };
+  constexpr int kSamples = 4000;
+  double best = std::numeric_limits<double>::quiet_NaN();
+  double previous_rho = 0, previous = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 1; i < kSamples; ++i) {
+    const double rho = rho_max * i / kSamples;
+    const double value = mismatch(rho);
+    double root = std::numeric_limits<double>::quiet_NaN();
+    if (value == 0.0) {
+      root = rho;
+    } else if (!std::isnan(previous) && !std::isnan(value) && (previous < 0) != (value < 0) &&
+               std::abs(previous - value) < kPi) {  // a crossing, not a wrap of the angle
+      root = brent_root(mismatch, previous_rho, rho, previous, value, 1e-15);
+    }
+    if (!std::isnan(root) && (std::isnan(best) || std::abs(root - 1.0) < std::abs(best - 1.0)))
+      best = root;
+    previous_rho = rho;
+    previous = value;
+  }
+  return best;
+}
+
+}  // namespace
+
+void OrbitLabel::validate() const {
+  require_in_range("m", m, 1, std::numeric_limits<int>::max(), Bound::kClosed, Bound::kClosed);
+  require_in_range("n", n, m, std::numeric_limits<int>::max(), Bound::kClosed, Bound::kClosed);
+}
+
+const char* to_string(Actuation actuation) {
+  return actuation == Actuation::kRotational ? "rotational" : "linear";
+}
+
+UnactuatedPeriodOne unactuated_period_one(const WedgeModel& model, double energy) {
+  model.validate();
+  require_positive("energy", energy, "J/kg");
+  const double a = model.alpha(), a2 = a * a, g = model.g_mps2, e = model.restitution;
+  UnactuatedPeriodOne orbit;
+  const double root = std::sqrt(2.0 * energy / (3.0 + a2));
+  orbit.Vn = (1.0 + a2) / a * root;                       // (6.10)
+  orbit.R = 2.0 * (1.0 + a2) / (g * (3.0 + a2)) * energy; // (6.11)
+  orbit.flight_time_s = 2.0 * a / g * root;               // (6.12)
+  orbit.edge_speed = (1.0 - e) / (1.0 + e) * orbit.Vn;    // (6.9)
+  return orbit;
+}
+
+UnactuatedPeriodTwo unactuated_period_two(const WedgeModel& model, double Vn_right,
+                                          double Vn_left) {
+  model.validate();
+  require_positive("Vn_right", Vn_right, "m/s");
+  require_positive("Vn_left", Vn_left, "m/s");
+  const double a2 = model.alpha() * model.alpha(), g = model.g_mps2, e = model.restitution;
+  if (std::abs(a2 - 1.0) < 1e-12)
+    throw ParameterError("theta_deg", "45 deg", "theta != 45 deg",
+                         "the square wedge's period-two orbits are set by energy and Vr");
+  UnactuatedPeriodTwo orbit;
+  orbit.Vn_right = Vn_right;
+  orbit.Vn_left = Vn_left;
+  orbit.Vr_right = a2 / (a2 - 1.0) * (Vn_right - Vn_left);  // (6.27)
+  orbit.Vr_left = -orbit.Vr_right;                          // (6.21)
+  orbit.R = a2 * ((1.0 + a2) * (1.0 + a2) * Vn_right * Vn_left -
+                  a2 * (Vn_right + Vn_left) * (Vn_right + Vn_left)) /
+            (g * (1.0 + a2) * (a2 - 1.0) * (a2 - 1.0));  // (6.28)
+  const double denominator = 2.0 * (a2 - 1.0) * (1.0 + a2) * (1.0 + a2);
+  orbit.energy_right = a2 * ((a2 * a2 + a2 - 1.0) * Vn_right * Vn_right + a2 * Vn_left * Vn_left -
+                             2.0 * Vn_right * Vn_left) / denominator;  // (6.29)
+  orbit.energy_left = a2 * ((a2 * a2 + a2 - 1.0) * Vn_left * Vn_left + a2 * Vn_right * Vn_right -
+                            2.0 * Vn_right * Vn_left) / denominator;
+  orbit.flight_right_s = 2.0 * a2 * (a2 * Vn_right - Vn_left) / (g * (a2 * a2 - 1.0));  // (6.30)
+  orbit.flight_left_s = 2.0 * a2 * (a2 * Vn_left - Vn_right) / (g * (a2 * a2 - 1.0));
+  orbit.edge_speed_right = sustaining_edge_speed(Vn_right, Vn_left, e);  // (6.24)
+  orbit.edge_speed_left = sustaining_edge_speed(Vn_left, Vn_right, e);
+  if (!(orbit.R > 0.0) || !(orbit.flight_right_s > 0.0) || !(orbit.flight_left_s > 0.0))
+    throw ParameterError("Vn_left / Vn_right", format_number(Vn_left / Vn_right),
+                         "a ratio for which (6.28) and (6.30) are positive",
+                         "no period-two orbit through these normal velocities");
+  return orbit;
+}
+
+UnactuatedPeriodTwo square_period_two(const WedgeModel& model, double energy, double Vr_abs) {
+  model.validate();
+  require_in_range("theta_deg", rad_to_deg(model.theta_rad), 45.0 - 1e-9, 45.0 + 1e-9,
+                   Bound::kClosed, Bound::kClosed, "deg");
+  require_positive("energy", energy, "J/kg");
+  const double Vn = std::sqrt(2.0 * energy);  // (6.32)
+  require_in_range("Vr_abs", Vr_abs, 0.0, Vn, Bound::kClosed, Bound::kOpen, "m/s");
+  const double g = model.g_mps2, e = model.restitution;
+  UnactuatedPeriodTwo orbit;
+  orbit.Vn_right = orbit.Vn_left = Vn;
+  // The short flight leaves the right edge toward the vertex (the sign of (6.41)).
+  orbit.Vr_right = -Vr_abs;
+  orbit.Vr_left = Vr_abs;
+  orbit.R = (2.0 * energy - Vr_abs * Vr_abs) / (2.0 * g);  // (6.33)
+  orbit.energy_right = orbit.energy_left = energy;
+  orbit.flight_right_s = (Vn - Vr_abs) / g;  // (6.34)
+  orbit.flight_left_s = (Vn + Vr_abs) / g;
+  orbit.edge_speed_right = orbit.edge_speed_left = sustaining_edge_speed(Vn, Vn, e);  // (6.35)
+  return orbit;
+}
+
+OrbitKinematics orbit_kinematics(const WedgeModel& model, OrbitLabel label, double omega_radps,
+                                 double rho) {
+  label.validate();
+  require_positive("omega", omega_radps, "rad/s");
+  const double rho_max = 2.0 * label.n / (2 * label.m - 1);
+  require_in_range("rho", rho, 0.0, rho_max, Bound::kOpen, Bound::kOpen);
+  const double a2 = model.alpha() * model.alpha(), g = model.g_mps2, e = model.restitution;
+  const double n = label.n, odd = 2 * label.m - 1;
+  const double scale = n * kPi * g / omega_radps, x = odd * rho / (2.0 * n);
+  const double half_period = kPi / omega_radps;
+  OrbitKinematics kin;
+  kin.label = label;
+  kin.omega_radps = omega_radps;
+  kin.rho = rho;
+  kin.energy_right = scale * scale / (2.0 * a2) * (x * x * (a2 - 1.0) + 1.0);  // (6.46)
+  kin.energy_left = scale * scale / (2.0 * a2) * ((1.0 - x) * (1.0 - x) * (a2 - 1.0) + 1.0);  // (6.47)
+  kin.Vn_right = scale * ((a2 - 1.0) * x + 1.0) / a2;  // (6.48)
+  kin.Vn_left = scale * ((1.0 - a2) * x + a2) / a2;    // (6.49)
+  kin.Vr_right = -kPi * g / omega_radps * (n - odd * rho);  // (6.50)
+  kin.Vr_left = -kin.Vr_right;
+  kin.R = g * (1.0 + a2) / (4.0 * a2) * half_period * half_period * odd * rho *
+          (2.0 * n - odd * rho);  // (6.51)
+  kin.flight_right_s = odd * rho * half_period;                      // (6.44)
+  kin.flight_left_s = 2.0 * n * half_period - kin.flight_right_s;    // (6.37)
+  kin.edge_speed_right = sustaining_edge_speed(kin.Vn_right, kin.Vn_left, e);  // (6.24)
+  kin.edge_speed_left = sustaining_edge_speed(kin.Vn_left, kin.Vn_right, e);
+  return kin;
+}
+
+double minimum_amplitude(const WedgeModel& model, Actuation actuation, OrbitLabel label,
+                         double omega_radps, double rho) {
+  const OrbitKinematics kin = orbit_kinematics(model, label, omega_radps, rho);
+  // The cosines scale as 1 / A: at A = 1 they are the amplitudes at which each
+  // reaches 1 ((6.58) for the rotational period-one orbit).
+  const PhaseCosines c = phase_cosines(model, actuation, kin, 1.0);
+  return std::max(std::abs(c.right), std::abs(c.left));
+}
+
+SinusoidalOrbit sinusoidal_orbit(const WedgeModel& model, Actuation actuation, OrbitLabel label,
+                                 double amplitude, double omega_radps, std::optional<double> rho) {
+  model.validate();
+  label.validate();
+  const bool rotational = actuation == Actuation::kRotational;
+  const std::string amplitude_name = rotational ? "amplitude_deg" : "amplitude_m";
+  const double amplitude_shown = rotational ? rad_to_deg(amplitude) : amplitude;
+  const std::string unit = rotational ? "deg" : "m";
+  require_positive(amplitude_name, amplitude_shown, unit);
+  if (!rho) {
+    if (label.is_period_one()) {
+      rho = 1.0;
+    } else {
+      const double solved = solve_rho(model, actuation, label, amplitude, omega_radps);
+      if (std::isnan(solved))
+        throw ParameterError(amplitude_name, format_number(amplitude_shown) + " " + unit,
+                             "an amplitude at which the phase relation (6.52) has a solution",
+                             "no " + label_text(label) + " orbit on the decelerating branches");
+      rho = solved;
+    }
+  }
+  SinusoidalOrbit orbit;
+  orbit.actuation = actuation;
+  orbit.amplitude = amplitude;
+  orbit.kinematics = orbit_kinematics(model, label, omega_radps, *rho);
+  const PhaseCosines c = phase_cosines(model, actuation, orbit.kinematics, amplitude);
+  if (!arccos_domain(c.right) || !arccos_domain(c.left)) {
+    const double minimum = amplitude * std::max(std::abs(c.right), std::abs(c.left));
+    throw ParameterError(amplitude_name, format_number(amplitude_shown) + " " + unit,
+                         ">= " + format_number(rotational ? rad_to_deg(minimum) : minimum) + " " +
+                             unit,
+                         "below the physical minimum of (6.58): no " + label_text(label) +
+                             " orbit");
+  }
+  orbit.phase_right_rad = right_phase(c);
+  orbit.phase_left_rad = left_phase(c);
+  const double mismatch = phase_mismatch(c, label, *rho);
+  if (std::abs(mismatch) > 1e-9)
+    throw ParameterError("rho", format_number(*rho),
+                         "a value satisfying the phase relation (6.52)",
+                         "phase mismatch " + format_number(mismatch) + " rad");
+  return orbit;
+}
+
+WedgeMapState orbit_state_right(const SinusoidalOrbit& orbit) {
+  const OrbitKinematics& kin = orbit.kinematics;
+  return {orbit.phase_right_rad / kin.omega_radps, Edge::kRight, kin.Vr_right, kin.Vn_right, kin.R};
+}
+
+WedgeMapState orbit_state_left(const SinusoidalOrbit& orbit) {
+  const OrbitKinematics& kin = orbit.kinematics;
+  return {orbit.phase_right_rad / kin.omega_radps + kin.flight_right_s, Edge::kLeft, kin.Vr_left,
+          kin.Vn_left, kin.R};
+}
+
+}  // namespace wiper::analytic

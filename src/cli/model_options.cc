@@ -1,0 +1,98 @@
+#include "cli/model_options.h"
+
+#include <map>
+
+#include "core/parameter_error.h"
+#include "core/units.h"
+
+namespace wiper::cli {
+
+bool is_ball(ModelKind kind) { return kind == ModelKind::kBall || kind == ModelKind::kBallMap; }
+
+const char* to_string(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::kRotational: return "rotational";
+    case ModelKind::kLinear: return "linear";
+    case ModelKind::kBall: return "ball";
+    case ModelKind::kBallMap: return "ball-map";
+  }
+  return "?";
+}
+
+double ModelOptions::gravity() const {
+  if (g_mps2) {
+    require_positive("g", *g_mps2, "m/s^2");
+    return *g_mps2;
+  }
+  if (is_ball(kind)) return kStandardGravity_mps2;
+  require_in_range("incline_deg", incline_deg, 0.0, 90.0, Bound::kOpen, Bound::kClosed, "deg");
+  return table_gravity(deg_to_rad(incline_deg));
+}
+
+analytic::WedgeModel ModelOptions::wedge_model() const {
+  analytic::WedgeModel model;
+  model.theta_rad = deg_to_rad(theta_deg);
+  model.restitution = restitution;
+  model.g_mps2 = gravity();
+  model.validate();
+  return model;
+}
+
+analytic::OrbitLabel ModelOptions::label() const {
+  analytic::OrbitLabel label{n, m};
+  label.validate();
+  return label;
+}
+
+double ModelOptions::amplitude() const {
+  if (kind == ModelKind::kRotational) {
+    if (amplitude_m) throw ParameterError("amplitude_m", format_number(*amplitude_m) + " m",
+                                          "only for linear edges and the ball",
+                                          "the rotational model takes --amplitude-deg");
+    if (!amplitude_deg) throw ParameterError("amplitude_deg", "missing", "a value > 0 deg");
+    require_positive("amplitude_deg", *amplitude_deg, "deg");
+    return deg_to_rad(*amplitude_deg);
+  }
+  if (amplitude_deg) throw ParameterError("amplitude_deg", format_number(*amplitude_deg) + " deg",
+                                          "only for the rotational model",
+                                          std::string("the ") + to_string(kind) +
+                                              " model takes --amplitude-m");
+  if (!amplitude_m) throw ParameterError("amplitude_m", "missing", "a value > 0 m");
+  require_positive("amplitude_m", *amplitude_m, "m");
+  return *amplitude_m;
+}
+
+void add_model_options(CLI::App& command, ModelOptions& options) {
+  const std::map<std::string, ModelKind> kinds{{"rotational", ModelKind::kRotational},
+                                               {"linear", ModelKind::kLinear},
+                                               {"ball", ModelKind::kBall},
+                                               {"ball-map", ModelKind::kBallMap}};
+  command.add_option("--model", options.kind,
+                     "rotational (Wiper, map B~ 6.60), linear (parallel edges, map B 6.3), "
+                     "ball (exact 1D ball 3.4-3.6), ball-map (small-amplitude ball map)")
+      ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
+      ->capture_default_str();
+  command.add_option("--theta-deg", options.theta_deg, "edge angle with the vertical [deg], (0, 90)")
+      ->capture_default_str();
+  command.add_option("--e", options.restitution, "coefficient of restitution, [0, 1]")
+      ->capture_default_str();
+  command.add_option("--incline-deg", options.incline_deg,
+                     "table tilt [deg]: g = 9.81 sin(incline) for the wedges")
+      ->capture_default_str();
+  command.add_option("--g", options.g_mps2,
+                     "effective gravity [m/s^2], overrides --incline-deg (ball default 9.81)");
+  command.add_option("--n", options.n, "periods between impacts on one edge (6.37); ball: period-n")
+      ->capture_default_str();
+  command.add_option("--m", options.m, "right-to-left flight of (2m-1) rho half-periods (6.44)")
+      ->capture_default_str();
+  command.add_option("--amplitude-deg", options.amplitude_deg,
+                     "edge rotation amplitude A [deg] (rotational model)");
+  command.add_option("--amplitude-m", options.amplitude_m,
+                     "edge or paddle amplitude [m] (linear model, ball)");
+  command.add_option("--omega", options.omega_radps, "vibration frequency omega [rad/s]")
+      ->capture_default_str();
+  command.add_option("--rho", options.rho,
+                     "energy split rho of a period-two orbit (6.44); default: from (6.52)");
+}
+
+}  // namespace wiper::cli
