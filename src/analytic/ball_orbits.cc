@@ -79,8 +79,9 @@ BallOrbit period_n_orbit(const BallModel& model, double amplitude_m, double omeg
     throw ParameterError(
         "amplitude_m", format_number(amplitude_m) + " m",
         ">= " + format_number(ball_amplitude_m(model, gamma_min, omega_radps)) + " m",
-        "a period-" + std::to_string(n) + " orbit needs Gamma = A omega^2 / g >= n pi (1-e)/(1+e) = " +
-            format_number(gamma_min) + "; here Gamma = " + format_number(gamma));
+        "a period-" + std::to_string(n) +
+            " orbit needs Gamma = A omega^2 / g >= n pi (1-e)/(1+e) = " + format_number(gamma_min) +
+            "; here Gamma = " + format_number(gamma));
   }
   BallOrbit orbit;
   orbit.period = n;

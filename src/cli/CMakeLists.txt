@@ -4,3 +4,5 @@ add_executable(wiper ${cli_sources})
 target_link_libraries(wiper PRIVATE wiper_analytic wiper_report CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 wiper_configure_target(wiper)
+# build/wiper: the path the README's commands use.
+set_target_properties(wiper PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

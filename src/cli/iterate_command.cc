@@ -16,6 +16,7 @@
 #include "core/units.h"
 #include "report/atomic_file.h"
 #include "report/csv_table.h"
+#include "report/gnuplot_figure.h"
 
 namespace wiper::cli {
 
@@ -30,6 +31,24 @@ double observed_rate(const std::vector<double>& errors) {
   const size_t half = errors.size() / 2;
   if (errors.size() < 4 || !(errors[half] > 0.0) || !(errors.back() > 0.0)) return NAN;
   return std::pow(errors.back() / errors[half], 1.0 / static_cast<double>(errors.size() - 1 - half));
+}
+
+// The error against the return number on a log scale, beside the decay that
+// the spectral radius predicts from the same start.
+void draw_convergence(const IterateOutcome& outcome, const std::filesystem::path& dir,
+                      int error_column) {
+  report::GnuplotFigure figure;
+  figure.title = "Distance to the fixed point, return by return";
+  figure.x_label = "return k";
+  figure.y_label = "relative error";
+  figure.settings = {"set logscale y", "set format y '%.0e'"};
+  const std::string column = std::to_string(error_column);
+  figure.plot_command = "plot 'impacts.csv' skip 1 using 1:" + column +
+                        " with linespoints pt 7 ps 0.4 lc rgb 'black' title 'iterated model', " +
+                        format_number(outcome.initial_error) + "*" +
+                        format_number(outcome.spectral_radius) +
+                        "**x with lines dt 2 lc rgb '#d62728' title 'spectral radius^k'";
+  report::render_figure(figure, dir, "convergence");
 }
 
 }  // namespace
@@ -92,6 +111,7 @@ void register_iterate(CLI::App& analytic, std::function<int()>& action) {
                       "initial offset of every scaled coordinate, relative to the state's size")
       ->capture_default_str();
   command->add_option("--out", request->out_dir, "output directory")->capture_default_str();
+  command->add_flag("--no-plot", request->skip_plot, "write the CSV only");
   command->add_flag("--json", *json, "print machine-readable JSON instead of tables");
   command->callback([&action, request, json] {
     action = [request, json] {
@@ -117,6 +137,11 @@ void register_iterate(CLI::App& analytic, std::function<int()>& action) {
       report["outcome"] = outcome.lost_reason.empty() ? "completed" : "lost";
       if (!outcome.lost_reason.empty()) report["reason"] = outcome.lost_reason;
       report["files"].push_back(csv_path.string());
+      if (!request->skip_plot) {
+        draw_convergence(outcome, request->out_dir, is_ball(request->model.kind) ? 5 : 7);
+        for (const char* ext : {".png", ".svg"})
+          report["files"].push_back((request->out_dir / (std::string("convergence") + ext)).string());
+      }
       std::cout << (*json ? report.dump(2) + "\n" : render_text(report));
       if (!outcome.lost_reason.empty()) {
         std::cerr << "wiper: " << outcome.lost_reason << "\n";

@@ -13,6 +13,7 @@ struct IterateRequest {
   int returns = 100;
   double perturbation = 0.01;
   std::filesystem::path out_dir = "out/iterate";
+  bool skip_plot = false;
 };
 
 struct IterateOutcome {

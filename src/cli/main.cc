@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   using namespace wiper::cli;
   CLI::App app{"wiper: simulator of the Wiper impact-juggling robot and its analytic models"};
   app.set_version_flag("--version", wiper::kVersion);
+  app.set_config("--config", "", "read options from a TOML/INI file (see scenarios/)");
   app.require_subcommand(1);
   std::function<int()> action;
   register_analytic_command(app, action);

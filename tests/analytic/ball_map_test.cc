@@ -85,7 +85,8 @@ TEST(BallMap, JacobianHasDeterminantE) {
   for (const double e : {0.3, 0.5, 0.7, 0.9}) {
     BallModel model;
     model.restitution = e;
-    const double gamma = 0.6 * existence_gamma(model, 1) + 0.4 * map_stability_limit_gamma(model, 1);
+    const double gamma =
+        0.6 * existence_gamma(model, 1) + 0.4 * map_stability_limit_gamma(model, 1);
     const double amplitude = ball_amplitude_m(model, gamma, w);
     const BallOrbit orbit = period_n_orbit(model, amplitude, w, 1);
     const Eigen::Matrix2d jacobian = finite_difference_jacobian(

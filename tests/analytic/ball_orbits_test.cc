@@ -150,9 +150,9 @@ TEST(BallOrbits, EigenvaluesLeaveTheUnitCircleAtTheUpperEdge) {
       EXPECT_TRUE(beyond_period_doubling(beyond)) << e << " " << n;
       EXPECT_GT(spectral_radius(beyond), 1.0);
 
-      const double between = ball_amplitude_m(
-          model, 0.5 * (map_stability_limit_gamma(model, n) + exact_stability_limit_gamma(model, n)),
-          kOmega_radps);
+      const double gamma_between =
+          0.5 * (map_stability_limit_gamma(model, n) + exact_stability_limit_gamma(model, n));
+      const double between = ball_amplitude_m(model, gamma_between, kOmega_radps);
       EXPECT_LT(spectral_radius(finite_difference_jacobian(model, between, kOmega_radps, n,
                                                            BallDynamics::kExact)),
                 1.0);

@@ -214,8 +214,9 @@ TEST(closed_form_jacobians, Eq636ReducesToEq613AtEqualEnergies) {
 
 SinusoidalOrbit rotational_orbit(const WedgeModel& model, OrbitLabel label, double factor,
                                  std::optional<double> rho = std::nullopt) {
-  const double minimum = period_one_minimum_amplitude(model, Actuation::kRotational,
-                                                      {2 * label.m - 1, label.m}, kOmega);
+  // (6.58) at cos(phi*) = 1.
+  const double minimum = (1.0 - model.restitution) / (1.0 + model.restitution) * 2.0 *
+                         model.alpha() / ((2 * label.m - 1) * kPi);
   return sinusoidal_orbit(model, Actuation::kRotational, label, factor * minimum, kOmega, rho);
 }
 
