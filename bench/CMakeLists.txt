@@ -2,6 +2,6 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 foreach(source ${bench_sources})
   get_filename_component(stem ${source} NAME_WE)
   add_executable(${stem} ${source})
-  target_link_libraries(${stem} PRIVATE wiper_analytic benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(${stem} PRIVATE wiper_analytic benchmark::benchmark_main)
   wiper_configure_target(${stem})
 endforeach()

@@ -256,7 +256,7 @@ TEST(closed_form_jacobians, Eq664OnlyEntry14IsMisprinted) {
 
 // (6.65): the determinant of the linearised return map is e.
 TEST(closed_form_jacobians, Eq665DeterminantIsE) {
-  double worst = 0, printed_gap = INFINITY, printed_matrix_gap = INFINITY;
+  double worst = 0, printed_gap = INFINITY, printed_largest = 0, printed_matrix_gap = INFINITY;
   for (double theta : {25.0, 40.0, 55.0}) {
     for (double e : {0.0, 0.3, 0.7, 0.95, 1.0}) {
       for (int m : {1, 2}) {
@@ -273,12 +273,19 @@ TEST(closed_form_jacobians, Eq665DeterminantIsE) {
               << "theta " << theta << " e " << e << " m " << m;
           worst = std::max(worst, std::abs(det - e));
           const double printed = rotational_period_one_determinant(model.alpha(), e, C::kPrinted);
+          const double a2 = model.alpha() * model.alpha();
+          // (6.65) = e + 4 alpha^2 e (1 - e)/((1 + e)(1 + alpha^2)): zero excess only at e = 0, 1.
+          EXPECT_NEAR(printed - det, 4.0 * a2 * e * (1.0 - e) / ((1.0 + e) * (1.0 + a2)), 1e-6)
+              << "theta " << theta << " e " << e;
           if (e > 0.0 && e < 1.0) {
-            EXPECT_GT(std::abs(printed - det), 1e-2) << "theta " << theta << " e " << e;
             printed_gap = std::min(printed_gap, std::abs(printed - det));
-            const double a = model.alpha(), A = orbit.amplitude;
+            printed_largest = std::max(printed_largest, std::abs(printed - det));
+            // The printed (6.64) has yet another determinant: its (1,4) misprint
+            // times the cofactor 4 alpha^2 e/(1 + alpha^2)^2.
             const double of_printed =
-                rotational_period_one_jacobian(a, e, A, m, C::kPrinted).determinant();
+                rotational_period_one_jacobian(model.alpha(), e, orbit.amplitude, m, C::kPrinted)
+                    .determinant();
+            EXPECT_NEAR(of_printed, e - 16.0 * a2 * e * e / ((1.0 + e) * (1.0 + a2)), 1e-9);
             printed_matrix_gap = std::min(printed_matrix_gap, std::abs(of_printed - printed));
           } else {
             EXPECT_NEAR(printed, det, 1e-6) << "theta " << theta << " e " << e;
@@ -289,6 +296,7 @@ TEST(closed_form_jacobians, Eq665DeterminantIsE) {
   }
   report("(6.65) det of FD vs e, max abs", worst);
   report("(6.65) printed vs det of FD, smallest abs difference for e in (0,1)", printed_gap);
+  report("(6.65) printed vs det of FD, largest abs difference", printed_largest);
   report("(6.65) printed vs det of printed (6.64), smallest abs difference", printed_matrix_gap);
 }
 

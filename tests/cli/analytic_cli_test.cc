@@ -1,0 +1,154 @@
+// The wiper program end to end: the analytic subcommands' outputs, their
+// refusals of bad input (exit code 2, a message naming the parameter, its
+// value and the allowed range) and the files they write.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "run_wiper.h"
+
+namespace wiper::test {
+namespace {
+
+using nlohmann::json;
+
+TEST(WiperCli, PrintsItsVersionAndHelp) {
+  const CommandResult version = run_wiper("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.out.find("0."), std::string::npos);
+  const CommandResult help = run_wiper("analytic fixed-point --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--theta-deg"), std::string::npos);
+  EXPECT_NE(help.out.find("--json"), std::string::npos);
+}
+
+TEST(WiperCli, FixedPointAsJsonAtChapter7sOperatingPoint) {
+  const CommandResult result =
+      run_wiper("analytic fixed-point --theta-deg 40 --e 0.7 --amplitude-deg 9 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json report = json::parse(result.out);
+  EXPECT_EQ(report["verdict"], "stable");
+  EXPECT_LT(report["spectral_radius"].get<double>(), 1.0);
+  bool found_flight = false;
+  for (const json& q : report["quantities"]) {
+    if (q["name"] == "flight right -> left") {
+      found_flight = true;
+      EXPECT_NEAR(q["value"].get<double>(), 1.0 / 1.1, 1e-12);  // pi / omega, (6.44)
+    }
+  }
+  EXPECT_TRUE(found_flight);
+  EXPECT_EQ(report["eigenvalues"].size(), 4u);
+}
+
+struct Refusal {
+  const char* name;
+  const char* arguments;
+  const char* expected_fragments[3];
+};
+
+class WiperCliRefuses : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(WiperCliRefuses, BadInputWithExitCodeTwoAndAClearMessage) {
+  const Refusal& refusal = GetParam();
+  const CommandResult result = run_wiper(refusal.arguments);
+  EXPECT_EQ(result.exit_code, 2) << refusal.arguments << "\n" << result.out << result.err;
+  for (const char* fragment : refusal.expected_fragments) {
+    if (!fragment) continue;
+    EXPECT_NE(result.err.find(fragment), std::string::npos)
+        << "missing '" << fragment << "' in: " << result.err;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AnalyticInputs, WiperCliRefuses,
+    ::testing::Values(
+        Refusal{"RestitutionAboveOne", "analytic fixed-point --e 1.5 --amplitude-deg 9", {"e = 1.5", "[0, 1]", nullptr}},
+        Refusal{"NegativeRestitution", "analytic fixed-point --e -0.1 --amplitude-deg 9", {"e = -0.1", "[0, 1]", nullptr}},
+        Refusal{"ThetaAbove90", "analytic fixed-point --theta-deg 95 --amplitude-deg 9",
+                {"theta_deg = 95 deg", "(0, 90) deg", nullptr}},
+        Refusal{"ThetaZero", "analytic fixed-point --theta-deg 0 --amplitude-deg 9",
+                {"theta_deg = 0 deg", "(0, 90) deg", nullptr}},
+        Refusal{"NegativeGravity", "analytic fixed-point --g -1 --amplitude-deg 9", {"g = -1 m/s^2", "(0, inf)", nullptr}},
+        Refusal{"ZeroGravity", "analytic fixed-point --g 0 --amplitude-deg 9", {"g = 0 m/s^2", nullptr, nullptr}},
+        Refusal{"AmplitudeBelowMinimum", "analytic fixed-point --amplitude-deg 3",
+                {"amplitude_deg = 3 deg", ">= 5.40", "(6.58)"}},
+        Refusal{"PeriodTwoWithoutPhaseSolution", "analytic fixed-point --n 2 --m 1 --theta-deg 43 --e 0.5 --amplitude-deg 3",
+                {"amplitude_deg = 3 deg", "(6.52)", nullptr}},
+        Refusal{"MAboveN", "analytic fixed-point --n 1 --m 2 --amplitude-deg 9", {"n = 1", nullptr, nullptr}},
+        Refusal{"MissingAmplitude", "analytic fixed-point", {"amplitude_deg", "missing", nullptr}},
+        Refusal{"BallGivenDegrees", "analytic fixed-point --model ball --amplitude-deg 9",
+                {"amplitude_deg", "--amplitude-m", nullptr}},
+        Refusal{"BallBelowExistence", "analytic fixed-point --model ball --amplitude-m 0.001 --omega 30 --e 0.5",
+                {"amplitude_m = 0.001 m", nullptr, nullptr}},
+        Refusal{"BallRestitutionTwo", "analytic fixed-point --model ball --amplitude-m 0.01 --e 2",
+                {"e = 2", "[0, 1]", nullptr}},
+        Refusal{"UnknownModel", "analytic fixed-point --model wedgie --amplitude-deg 9", {"--model", nullptr, nullptr}},
+        Refusal{"MisspeltOption", "analytic fixed-point --amplitude-deg 9 --theta 40", {"--theta", nullptr, nullptr}},
+        Refusal{"UnknownFigure", "analytic region 6.7", {"6.7", nullptr, nullptr}},
+        Refusal{"RegionRestitution", "analytic region 6.5a --e 1.2 --no-plot", {"e = 1.2", nullptr, nullptr}},
+        Refusal{"ZeroReturns", "analytic iterate --amplitude-deg 9 --returns 0", {"returns = 0", nullptr, nullptr}},
+        Refusal{"NegativePerturbation", "analytic iterate --amplitude-deg 9 --perturbation -1",
+                {"perturbation = -1", nullptr, nullptr}}),
+    [](const ::testing::TestParamInfo<Refusal>& param_info) { return std::string(param_info.param.name); });
+
+TEST(WiperCli, RegionWritesCsvAndPlotsAndIsDeterministic) {
+  const auto dir = fresh_directory("region");
+  const std::string args = "analytic region 6.5a --e 0.5 --theta-step-deg 10 --samples 60 --out " +
+                           dir.string() + " --json";
+  const CommandResult first = run_wiper(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string csv = read_text(dir / "fig6_5a.csv");
+  EXPECT_EQ(csv.rfind("e,theta_deg,minimum_amplitude_deg,stable_low_deg,stable_high_deg\n", 0), 0u);
+  for (const char* file : {"fig6_5a.png", "fig6_5a.svg", "fig6_5a.gp"})
+    EXPECT_GT(std::filesystem::file_size(dir / file), 100u) << file;
+  const std::string png = read_text(dir / "fig6_5a.png");
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const CommandResult second = run_wiper(args);
+  ASSERT_EQ(second.exit_code, 0);
+  EXPECT_EQ(read_text(dir / "fig6_5a.csv"), csv);
+  EXPECT_EQ(second.out, first.out);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperCli, IterateConvergesAtTheRateOfTheSpectralRadius) {
+  const auto dir = fresh_directory("iterate");
+  const CommandResult result = run_wiper(
+      "analytic iterate --amplitude-deg 9 --returns 200 --no-plot --json --out " + dir.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json report = json::parse(result.out);
+  double observed = NAN, radius = NAN;
+  for (const json& q : report["quantities"]) {
+    if (q["name"] == "observed contraction per return") observed = q["value"];
+    if (q["name"] == "spectral radius of the linearisation") radius = q["value"];
+  }
+  EXPECT_NEAR(observed, radius, 0.01);
+  const std::string csv = read_text(dir / "impacts.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 202);  // header + returns 0..200
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperCli, AnUnstableOrbitLosesThePuckAndKeepsTheRecord) {
+  const auto dir = fresh_directory("lost");
+  // theta = 70 deg, e = 0.5: every amplitude is unstable (Fig. 6.5a).
+  const CommandResult result = run_wiper(
+      "analytic iterate --theta-deg 70 --e 0.5 --amplitude-deg 40 --perturbation 0.05 "
+      "--returns 100000 --no-plot --out " + dir.string());
+  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
+  EXPECT_NE(result.err.find("left the map's domain"), std::string::npos) << result.err;
+  const std::string csv = read_text(dir / "impacts.csv");
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperCli, AnUnwritableOutputDirectoryIsAClearError) {
+  const CommandResult result =
+      run_wiper("analytic iterate --amplitude-deg 9 --no-plot --out /proc/wiper-cannot-write");
+  EXPECT_EQ(result.exit_code, 1);
+  EXPECT_NE(result.err.find("/proc/wiper-cannot-write"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace wiper::test
