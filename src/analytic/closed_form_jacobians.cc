@@ -74,7 +74,10 @@ Eigen::Matrix3d linear_period_two_step_jacobian(double alpha, double tau, Equati
   M.row(0) << (1.0 - 4.0 * a2 - a2 * a2 + 4.0 * a2 * chi) / d, 2.0 * a2 * (1.0 + tau) / d,
       -2.0 * s / p;
   if (form == EquationForm::kPrinted) {
-    const double w = a2 * a2 + 1.0 - 2.0 * a2;  // printed without the tau of row 2's q below
+    // As printed: row 2 has alpha^4 + 1 - 2 alpha^2 where the map gives
+    // alpha^4 + 1 - 2 alpha^2 tau (and 1/sqrt(tau) for sqrt(tau)); row 3 has
+    // the chi terms with the wrong signs.
+    const double w = a2 * a2 + 1.0 - 2.0 * a2;
     M.row(1) << w / (2.0 * (a2 - 1.0) * d), w / d, 2.0 / (p * s);
     M.row(2) << 2.0 * a2 * (1.0 - a2 + p * chi + 2.0 * a2 * chi * chi) / (d * s),
         2.0 * a2 * a2 * (1.0 + tau) * (1.0 + chi) / (d * s), (1.0 - a2 - 2.0 * a2 * chi) / p;
@@ -126,9 +129,12 @@ Eigen::Matrix4d rotational_period_one_jacobian(double alpha, double e, double am
 double rotational_period_one_determinant(double alpha, double e, EquationForm form) {
   require_alpha(alpha);
   require_in_range("e", e, 0.0, 1.0, Bound::kClosed, Bound::kClosed);
-  if (form == EquationForm::kCorrected) return e;  // the flight is area-preserving; impacts scale by e
+  // Re-derived symbolically and measured on the return map: e for every
+  // alpha, A and m (the printed (6.65) exceeds it by 4 alpha^2 e (1-e)/((1+e)(1+alpha^2))).
+  if (form == EquationForm::kCorrected) return e;
   const double a2 = alpha * alpha;
-  return e * ((1.0 - e) * (3.0 * a2 - 1.0) + 2.0 * (1.0 + a2)) / ((1.0 + e) * (1.0 + a2));  // (6.65)
+  // (6.65)
+  return e * ((1.0 - e) * (3.0 * a2 - 1.0) + 2.0 * (1.0 + a2)) / ((1.0 + e) * (1.0 + a2));
 }
 
 double square_beta(double e, double amplitude_rad, int eta, int nu, EquationForm form) {

@@ -127,7 +127,9 @@ struct LinearPeriodTwo {
   WedgeMapState at_right() const {
     return {0.0, Edge::kRight, orbit.Vr_right, orbit.Vn_right, orbit.R};
   }
-  WedgeMapState at_left() const { return {0.0, Edge::kLeft, orbit.Vr_left, orbit.Vn_left, orbit.R}; }
+  WedgeMapState at_left() const {
+    return {0.0, Edge::kLeft, orbit.Vr_left, orbit.Vn_left, orbit.R};
+  }
   EdgeMotions motions() const { return {&right, &left}; }
 };
 
@@ -232,7 +234,8 @@ TEST(closed_form_jacobians, Eq664OnlyEntry14IsMisprinted) {
           const SinusoidalOrbit orbit = rotational_orbit(model, {2 * m - 1, m}, factor);
           const Eigen::Matrix4d fd = OrbitReturnMap(model, orbit, 1).jacobian();
           const double a = model.alpha(), A = orbit.amplitude;
-          const Eigen::Matrix4d corrected = rotational_period_one_jacobian(a, e, A, m, C::kCorrected);
+          const Eigen::Matrix4d corrected =
+              rotational_period_one_jacobian(a, e, A, m, C::kCorrected);
           const Eigen::Matrix4d printed = rotational_period_one_jacobian(a, e, A, m, C::kPrinted);
           const double tolerance = kFdTolerance * std::max(1.0, max_abs(fd));
           EXPECT_LT(max_abs(corrected - fd), tolerance)
@@ -309,7 +312,7 @@ double square_minimum_amplitude(double e, OrbitLabel label) {
 
 // (6.67): single steps of B~ identify M~_1 as the step leaving the right edge.
 TEST(closed_form_jacobians, Eq667FirstMatrixIsTheStepLeavingTheRightEdge) {
-  double worst = 0;
+  double worst = 0, printed_smallest = INFINITY, printed_largest = 0;
   for (auto [n, m] : kSquareLabels) {
     if (n == 2 * m - 1) continue;  // eta = nu: both steps are the same matrix
     for (double e : {0.4, 0.8}) {
@@ -334,15 +337,26 @@ TEST(closed_form_jacobians, Eq667FirstMatrixIsTheStepLeavingTheRightEdge) {
       EXPECT_LT(max_abs(M2 - leave_left), tolerance) << "(" << n << "," << m << ") e " << e;
       EXPECT_GT(max_abs(M1 - leave_left), 1e-1) << "(" << n << "," << m << ") e " << e;
       worst = std::max({worst, max_abs(M1 - leave_right), max_abs(M2 - leave_left)});
+      // As printed, only row 2 (beta and entry (2,3)) is wrong.
+      Eigen::Matrix4d printed_error =
+          square_step_jacobian(e, A, eta, nu, C::kPrinted) - leave_right;
+      const double row2 = max_abs(printed_error.row(1));
+      printed_error.row(1).setZero();
+      EXPECT_LT(max_abs(printed_error), tolerance) << "(" << n << "," << m << ") e " << e;
+      EXPECT_GT(row2, 1e-1) << "(" << n << "," << m << ") e " << e;
+      printed_smallest = std::min(printed_smallest, row2);
+      printed_largest = std::max(printed_largest, row2);
     }
   }
   report("(6.67) corrected single steps vs FD, max abs entry", worst);
+  report("(6.67) printed M~_1 row 2 vs FD, smallest max abs entry", printed_smallest);
+  report("(6.67) printed M~_1 row 2 vs FD, largest max abs entry", printed_largest);
 }
 
 // (6.66)-(6.67): M~_2 M~_1 is the two-step return map's Jacobian once beta and
 // entry (2,3) are corrected; as printed it is right only for eta = nu.
 TEST(closed_form_jacobians, Eq667ProductMatchesTheDoubleReturnMap) {
-  double worst = 0, printed_gap = INFINITY, printed_equal = 0;
+  double worst = 0, printed_gap = INFINITY, printed_largest = 0, printed_equal = 0;
   for (auto [n, m] : kSquareLabels) {
     for (double e : {0.3, 0.6, 0.9}) {
       for (double factor : {1.2, 2.0}) {
@@ -366,12 +380,14 @@ TEST(closed_form_jacobians, Eq667ProductMatchesTheDoubleReturnMap) {
         } else {
           EXPECT_GT(max_abs(printed - fd), 1e-1) << "(" << n << "," << m << ") e " << e;
           printed_gap = std::min(printed_gap, max_abs(printed - fd));
+          printed_largest = std::max(printed_largest, max_abs(printed - fd));
         }
       }
     }
   }
   report("(6.67) M~2 M~1 corrected vs FD, max abs entry relative to max |FD|", worst);
   report("(6.67) M~2 M~1 printed vs FD, smallest max abs entry (eta != nu)", printed_gap);
+  report("(6.67) M~2 M~1 printed vs FD, largest max abs entry (eta != nu)", printed_largest);
   report("(6.67) M~2 M~1 printed vs FD at eta = nu, max abs entry", printed_equal);
 }
 
