@@ -1,6 +1,7 @@
 #include "cli/ball_report.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "analytic/ball_exact.h"
 #include "analytic/ball_map.h"
@@ -29,6 +30,16 @@ BallModel ball_model(const ModelOptions& options) {
 
 BallDynamics dynamics_of(const ModelOptions& options) {
   return options.kind == ModelKind::kBall ? BallDynamics::kExact : BallDynamics::kSmallAmplitudeMap;
+}
+
+// The numeric period-doubling edge, or NaN where the finite differences cannot
+// be taken (at e = 0 a perturbed ball sticks to the paddle instead of flying).
+double numeric_edge(const BallModel& model, int n, BallDynamics dynamics, double omega) {
+  try {
+    return analytic::numeric_period_doubling_gamma(model, n, dynamics, omega);
+  } catch (const std::domain_error&) {
+    return NAN;
+  }
 }
 
 }  // namespace
@@ -98,14 +109,11 @@ IterateOutcome iterate_ball(const IterateRequest& request) {
     state = step.next;
   }
   outcome.impacts_csv = table.to_string();
+  outcome.error_column = 5;
   outcome.returns_done = static_cast<int>(errors.size()) - 1;
   outcome.initial_error = errors.front();
   outcome.final_error = errors.back();
-  const size_t half = errors.size() / 2;
-  outcome.observed_rate =
-      errors.size() >= 4 && errors[half] > 0 && errors.back() > 0
-          ? std::pow(errors.back() / errors[half], 1.0 / static_cast<double>(errors.size() - 1 - half))
-          : NAN;
+  outcome.observed_rate = contraction_rate(errors);
   return outcome;
 }
 
@@ -124,12 +132,12 @@ Json ball_region(const RegionRequest& request, const std::filesystem::path& dir)
     model.validate();
     const double exact = analytic::exact_stability_limit_gamma(model, request.ball_n);
     const double map = analytic::map_stability_limit_gamma(model, request.ball_n);
-    const double exact_numeric = analytic::numeric_period_doubling_gamma(
-        model, request.ball_n, BallDynamics::kExact, kOmega);
-    const double map_numeric = analytic::numeric_period_doubling_gamma(
-        model, request.ball_n, BallDynamics::kSmallAmplitudeMap, kOmega);
-    worst_exact = std::max(worst_exact, std::abs(exact_numeric / exact - 1.0));
-    worst_map = std::max(worst_map, std::abs(map_numeric / map - 1.0));
+    const double exact_numeric = numeric_edge(model, request.ball_n, BallDynamics::kExact, kOmega);
+    const double map_numeric =
+        numeric_edge(model, request.ball_n, BallDynamics::kSmallAmplitudeMap, kOmega);
+    if (!std::isnan(exact_numeric))
+      worst_exact = std::max(worst_exact, std::abs(exact_numeric / exact - 1.0));
+    if (!std::isnan(map_numeric)) worst_map = std::max(worst_map, std::abs(map_numeric / map - 1.0));
     table.add_row().add(e).add(analytic::existence_gamma(model, request.ball_n)).add(exact)
         .add(exact_numeric).add(map).add(map_numeric);
   }

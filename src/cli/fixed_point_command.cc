@@ -11,6 +11,7 @@
 #include "cli/analytic_commands.h"
 #include "cli/ball_report.h"
 #include "cli/exit_codes.h"
+#include "core/parameter_error.h"
 #include "core/units.h"
 
 namespace wiper::cli {
@@ -19,6 +20,10 @@ namespace {
 
 Json wedge_fixed_point(const ModelOptions& options) {
   using namespace analytic;
+  if (options.kind == ModelKind::kPlanar)
+    throw ParameterError("model", "planar", "rotational, linear, ball or ball-map",
+                         "the exact planar model has no closed-form fixed point; use "
+                         "`analytic iterate --model planar`");
   const WedgeModel model = options.wedge_model();
   const OrbitLabel label = options.label();
   const Actuation actuation =

@@ -25,14 +25,6 @@ namespace {
 using analytic::Actuation;
 using analytic::OrbitReturnMap;
 
-// The geometric-mean contraction of the error over the second half of the run:
-// the observed counterpart of the spectral radius.
-double observed_rate(const std::vector<double>& errors) {
-  const size_t half = errors.size() / 2;
-  if (errors.size() < 4 || !(errors[half] > 0.0) || !(errors.back() > 0.0)) return NAN;
-  return std::pow(errors.back() / errors[half], 1.0 / static_cast<double>(errors.size() - 1 - half));
-}
-
 // The error against the return number on a log scale, beside the decay that
 // the spectral radius predicts from the same start.
 void draw_convergence(const IterateOutcome& outcome, const std::filesystem::path& dir,
@@ -52,6 +44,16 @@ void draw_convergence(const IterateOutcome& outcome, const std::filesystem::path
 }
 
 }  // namespace
+
+double contraction_rate(const std::vector<double>& errors) {
+  constexpr double kRoundingLevel = 1e-11;
+  size_t last = errors.size();
+  while (last > 0 && !(errors[last - 1] > kRoundingLevel)) --last;
+  if (last < 4) return NAN;
+  const size_t end = last - 1, begin = end / 2;
+  if (!(errors[begin] > 0.0)) return NAN;
+  return std::pow(errors[end] / errors[begin], 1.0 / static_cast<double>(end - begin));
+}
 
 IterateOutcome iterate_wedge(const IterateRequest& request) {
   const ModelOptions& options = request.model;
@@ -93,7 +95,7 @@ IterateOutcome iterate_wedge(const IterateRequest& request) {
   outcome.impacts_csv = table.to_string();
   outcome.initial_error = errors.front();
   outcome.final_error = errors.back();
-  outcome.observed_rate = observed_rate(errors);
+  outcome.observed_rate = contraction_rate(errors);
   outcome.returns_done = static_cast<int>(errors.size()) - 1;
   outcome.steps_per_return = symmetric ? 1 : 2;
   return outcome;
@@ -119,8 +121,10 @@ void register_iterate(CLI::App& analytic, std::function<int()>& action) {
       require_in_range("perturbation", request->perturbation, 0.0, 0.5, Bound::kClosed,
                        Bound::kClosed);
       report::ensure_directory(request->out_dir);
-      const IterateOutcome outcome =
-          is_ball(request->model.kind) ? iterate_ball(*request) : iterate_wedge(*request);
+      const ModelKind kind = request->model.kind;
+      const IterateOutcome outcome = is_ball(kind)                ? iterate_ball(*request)
+                                     : kind == ModelKind::kPlanar ? iterate_planar(*request)
+                                                                  : iterate_wedge(*request);
       const auto csv_path = request->out_dir / "impacts.csv";
       report::write_file_atomically(csv_path, outcome.impacts_csv);
       Json report{{"command", "analytic iterate"}};
@@ -134,11 +138,13 @@ void register_iterate(CLI::App& analytic, std::function<int()>& action) {
       add_quantity(report, "observed contraction per return", outcome.observed_rate, "", "");
       add_quantity(report, "spectral radius of the linearisation", outcome.spectral_radius, "",
                    "Jacobian by finite differences");
+      for (const auto& [name, value, unit] : outcome.extra)
+        add_quantity(report, name, value, unit, "");
       report["outcome"] = outcome.lost_reason.empty() ? "completed" : "lost";
       if (!outcome.lost_reason.empty()) report["reason"] = outcome.lost_reason;
       report["files"].push_back(csv_path.string());
       if (!request->skip_plot) {
-        draw_convergence(outcome, request->out_dir, is_ball(request->model.kind) ? 5 : 7);
+        draw_convergence(outcome, request->out_dir, outcome.error_column);
         for (const char* ext : {".png", ".svg"})
           report["files"].push_back((request->out_dir / (std::string("convergence") + ext)).string());
       }

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "cli/model_options.h"
 
@@ -22,8 +24,16 @@ struct IterateOutcome {
   double initial_error = 0, final_error = 0;
   double observed_rate = 0, spectral_radius = 0;
   std::string lost_reason;  // empty when every return was computed
+  int error_column = 7;     // the error's column in impacts.csv (1-based, for plots)
+  std::vector<std::tuple<std::string, double, std::string>> extra;  // model-specific figures
 };
 
+// The geometric-mean contraction per element of a decaying error sequence, over
+// its second half, ignoring the tail that has reached rounding level (which
+// would flatten the estimate): the observed counterpart of a spectral radius.
+double contraction_rate(const std::vector<double>& errors);
+
 IterateOutcome iterate_wedge(const IterateRequest& request);
+IterateOutcome iterate_planar(const IterateRequest& request);
 
 }  // namespace wiper::cli

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <exception>
 #include <iostream>
 
 #include "cli/analytic_command.h"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
     return kExitInvalidInput;
   } catch (const wiper::report::OutputError& e) {
     std::cerr << "wiper: error: " << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    // Not the user's fault: an invariant of ours broke. Say so plainly.
+    std::cerr << "wiper: internal error: " << e.what() << "\n";
     return kExitFailure;
   }
 }

@@ -15,6 +15,7 @@ const char* to_string(ModelKind kind) {
     case ModelKind::kLinear: return "linear";
     case ModelKind::kBall: return "ball";
     case ModelKind::kBallMap: return "ball-map";
+    case ModelKind::kPlanar: return "planar";
   }
   return "?";
 }
@@ -45,16 +46,16 @@ analytic::OrbitLabel ModelOptions::label() const {
 }
 
 double ModelOptions::amplitude() const {
-  if (kind == ModelKind::kRotational) {
+  if (kind == ModelKind::kRotational || kind == ModelKind::kPlanar) {
     if (amplitude_m) throw ParameterError("amplitude_m", format_number(*amplitude_m) + " m",
                                           "only for linear edges and the ball",
-                                          "the rotational model takes --amplitude-deg");
+                                          "the rotational models take --amplitude-deg");
     if (!amplitude_deg) throw ParameterError("amplitude_deg", "missing", "a value > 0 deg");
     require_positive("amplitude_deg", *amplitude_deg, "deg");
     return deg_to_rad(*amplitude_deg);
   }
   if (amplitude_deg) throw ParameterError("amplitude_deg", format_number(*amplitude_deg) + " deg",
-                                          "only for the rotational model",
+                                          "only for the rotational models",
                                           std::string("the ") + to_string(kind) +
                                               " model takes --amplitude-m");
   if (!amplitude_m) throw ParameterError("amplitude_m", "missing", "a value > 0 m");
@@ -66,10 +67,12 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   const std::map<std::string, ModelKind> kinds{{"rotational", ModelKind::kRotational},
                                                {"linear", ModelKind::kLinear},
                                                {"ball", ModelKind::kBall},
-                                               {"ball-map", ModelKind::kBallMap}};
+                                               {"ball-map", ModelKind::kBallMap},
+                                               {"planar", ModelKind::kPlanar}};
   command.add_option("--model", options.kind,
                      "rotational (Wiper, map B~ 6.60), linear (parallel edges, map B 6.3), "
-                     "ball (exact 1D ball 3.4-3.6), ball-map (small-amplitude ball map)")
+                     "ball (exact 1D ball 3.4-3.6), ball-map (small-amplitude ball map), "
+                     "planar (exact planar Wiper, 5.1-5.2; iterate only)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
       ->capture_default_str();
   command.add_option("--theta-deg", options.theta_deg, "edge angle with the vertical [deg], (0, 90)")
@@ -90,6 +93,13 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_option("--amplitude-m", options.amplitude_m,
                      "edge or paddle amplitude [m] (linear model, ball)");
   command.add_option("--omega", options.omega_radps, "vibration frequency omega [rad/s]")
+      ->capture_default_str();
+  command.add_option("--pivot-separation-m", options.pivot_separation_m,
+                     "planar: distance between the arms' pivots [m]")
+      ->capture_default_str();
+  command.add_option("--puck-radius-m", options.puck_radius_m, "planar: puck radius [m]")
+      ->capture_default_str();
+  command.add_option("--arm-length-m", options.arm_length_m, "planar: arm length [m]")
       ->capture_default_str();
   command.add_option("--rho", options.rho,
                      "energy split rho of a period-two orbit (6.44); default: from (6.52)");

@@ -16,6 +16,7 @@ enum class ModelKind {
   kLinear,      // parallel edges: the map B (6.3)
   kBall,        // the exact 1D bouncing ball (3.4)-(3.6)
   kBallMap,     // the small-amplitude ball map (Holmes)
+  kPlanar,      // Wiper: the exact planar hybrid model (disc puck, pivots apart, 5.2)
 };
 bool is_ball(ModelKind kind);
 const char* to_string(ModelKind kind);
@@ -31,6 +32,10 @@ struct ModelOptions {
   std::optional<double> amplitude_m;    // linear edges and the ball's paddle
   double omega_radps = 1.1 * 3.14159265358979323846;
   std::optional<double> rho;
+  // The exact planar model's geometry (--model planar).
+  double pivot_separation_m = 0.0;
+  double puck_radius_m = 0.0;
+  double arm_length_m = 1.2;
 
   double gravity() const;
   analytic::WedgeModel wedge_model() const;  // validated

@@ -224,7 +224,7 @@ Json period_two_region(const RegionRequest& request, const std::filesystem::path
   figure.y_label = "amplitude A [deg]";
   figure.settings = {"set xrange [37.5:50.5]", "set yrange [2:20]",
                      "set object 1 rect center 43,7.45 size 0.3,0.3 fc rgb 'white' fs solid border lc rgb 'black' front",
-                     "set label 1 'lab (43 deg, 7.45 deg)' at 43.3,8.2 front"};
+                     "set label 1 'lab (43 deg, 7.45 deg)' at 43.4,6.9 front"};
   std::string plot = "plot ";
   for (size_t i = 0; i < es.size(); ++i) {
     const std::string file = "'" + stem + ".csv' skip 1";

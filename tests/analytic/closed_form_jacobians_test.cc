@@ -96,16 +96,19 @@ TEST(closed_form_jacobians, Proposition3FromTheSpectrumOfB) {
   }
   {  // alpha = 1: -1 twice, a Jordan block (rank(M + I) = 2), hence unstable.
     const Eigen::Matrix3d M = linear_period_one_jacobian(1.0);
-    const auto exact = linear_period_one_eigenvalues(1.0);
-    EXPECT_LT(std::abs(exact[1] + 1.0), 1e-12);
-    EXPECT_LT(std::abs(exact[2] + 1.0), 1e-12);
-    Eigen::FullPivLU<Eigen::Matrix3d> lu(M + Eigen::Matrix3d::Identity());
-    EXPECT_EQ(lu.rank(), 2);
-    // An entry error eps splits a Jordan block by ~sqrt(eps): the FD matrix's
-    // pair sits within 1e-4 of -1, not 1e-6.
+    for (int i : {1, 2}) EXPECT_LT(std::abs(linear_period_one_eigenvalues(1.0)[i] + 1.0), 1e-12);
+    EXPECT_EQ(Eigen::FullPivLU<Eigen::Matrix3d>(M + Eigen::Matrix3d::Identity()).rank(), 2);
+    // A Jordan block is fragile (an entry error eps can split it by sqrt(eps));
+    // the FD matrix's pair still sits at -1 to 1e-10 here.
     int near_minus_one = 0;
-    for (auto lambda : eigenvalues(fd_at(45.0))) near_minus_one += std::abs(lambda + 1.0) < 1e-4;
+    double split = 0;
+    for (auto lambda : eigenvalues(fd_at(45.0))) {
+      if (std::abs(lambda + 1.0) > 1e-6) continue;
+      ++near_minus_one;
+      split = std::max(split, std::abs(lambda + 1.0));
+    }
     EXPECT_EQ(near_minus_one, 2);
+    report("(6.14) alpha = 1, FD eigenvalues' distance from -1", split);
   }
   for (double theta : {46.0, 50.0, 60.0, 70.0}) {  // alpha > 1: exponentially unstable
     const auto values = eigenvalues(fd_at(theta));
