@@ -1,5 +1,6 @@
 #include "cli/region_figures.h"
 
+#include <cmath>
 #include <string>
 
 #include "analytic/stability_figures.h"
@@ -37,6 +38,10 @@ double gravity(const RegionRequest& request) {
                    "deg");
   return table_gravity(deg_to_rad(request.incline_deg));
 }
+
+// Degrees that went through radians and back, rounded to a nano-degree so that
+// grid values print as typed (7.43, not 7.429999999999999).
+double tidy_degrees(double radians) { return std::round(rad_to_deg(radians) * 1e9) / 1e9; }
 
 std::string e_filter(int e_column, double e) {
   return "($" + std::to_string(e_column) + "==" + format_number(e) + ")";
@@ -209,7 +214,7 @@ Json period_two_region(const RegionRequest& request, const std::filesystem::path
     for (const auto& cell : cells) {
       if (cell.e != e) continue;
       stable_cells += cell.stable ? 1 : 0;
-      table.add_row().add(e).add(cell.theta_deg).add(rad_to_deg(cell.amplitude_rad))
+      table.add_row().add(e).add(cell.theta_deg).add(tidy_degrees(cell.amplitude_rad))
           .add(cell.exists ? 1 : 0).add(cell.exists ? cell.rho : NAN)
           .add(cell.exists ? cell.spectral_radius : NAN).add(cell.stable ? 1 : 0);
     }

@@ -49,7 +49,7 @@ double distance_to_one(const Eigen::MatrixXd& m) {
 }
 
 // (6.13) and (6.14): B at the unactuated elastic period-one orbit.
-TEST(closed_form_jacobians, Eq613IsTheJacobianOfBAtTheElasticPeriodOneOrbit) {
+TEST(ClosedFormJacobians, Eq613IsTheJacobianOfBAtTheElasticPeriodOneOrbit) {
   const FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
   double worst = 0;
@@ -74,7 +74,7 @@ TEST(closed_form_jacobians, Eq613IsTheJacobianOfBAtTheElasticPeriodOneOrbit) {
 }
 
 // Proposition 3 from the finite-difference spectrum of B itself.
-TEST(closed_form_jacobians, Proposition3FromTheSpectrumOfB) {
+TEST(ClosedFormJacobians, Proposition3FromTheSpectrumOfB) {
   const FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
   auto fd_at = [&](double theta) {
@@ -152,7 +152,7 @@ const std::vector<std::tuple<double, double>> kPeriodTwoCases = {
 
 // (6.36): M_1 is the step leaving the left edge, M_2 the one leaving the right
 // edge; row 1 is right as printed, rows 2 and 3 are not.
-TEST(closed_form_jacobians, Eq636RowsTwoAndThreeAreMisprinted) {
+TEST(ClosedFormJacobians, Eq636RowsTwoAndThreeAreMisprinted) {
   double worst_corrected = 0, best_printed = INFINITY, worst_printed = 0, worst_row1 = 0;
   for (auto [theta, tau1] : kPeriodTwoCases) {
     const LinearPeriodTwo p = linear_period_two(theta, tau1);
@@ -184,7 +184,7 @@ TEST(closed_form_jacobians, Eq636RowsTwoAndThreeAreMisprinted) {
 
 // (6.36): the printed product lacks the eigenvalue 1 of the orbit family; the
 // corrected one is B^2's Jacobian, eigenvalue 1 included.
-TEST(closed_form_jacobians, Eq636ProductNeedsTheEigenvalueOne) {
+TEST(ClosedFormJacobians, Eq636ProductNeedsTheEigenvalueOne) {
   double worst = 0, printed_gap = INFINITY, printed_diff = INFINITY;
   for (auto [theta, tau1] : kPeriodTwoCases) {
     const LinearPeriodTwo p = linear_period_two(theta, tau1);
@@ -208,7 +208,7 @@ TEST(closed_form_jacobians, Eq636ProductNeedsTheEigenvalueOne) {
 
 // Footnote 2 of (6.36): at tau = 1 both M_i reduce to (6.13). The corrected
 // form does; the printed one does not (its row 2).
-TEST(closed_form_jacobians, Eq636ReducesToEq613AtEqualEnergies) {
+TEST(ClosedFormJacobians, Eq636ReducesToEq613AtEqualEnergies) {
   for (double theta : {20.0, 40.0, 60.0}) {
     const double alpha = std::tan(deg_to_rad(theta));
     const Eigen::Matrix3d p1 = linear_period_one_jacobian(alpha);
@@ -227,7 +227,7 @@ SinusoidalOrbit rotational_orbit(const WedgeModel& model, OrbitLabel label, doub
 
 // (6.64) against the one-step return map: only entry (1,4) is misprinted, and
 // by exactly 4 e (1 + alpha^2)/(1 + e).
-TEST(closed_form_jacobians, Eq664OnlyEntry14IsMisprinted) {
+TEST(ClosedFormJacobians, Eq664OnlyEntry14IsMisprinted) {
   double worst = 0, worst_others = 0, worst_14 = 0;
   for (double theta : {25.0, 35.0, 45.0, 55.0}) {
     for (double e : {0.0, 0.3, 0.7, 0.9}) {
@@ -261,7 +261,7 @@ TEST(closed_form_jacobians, Eq664OnlyEntry14IsMisprinted) {
 }
 
 // (6.65): the determinant of the linearised return map is e.
-TEST(closed_form_jacobians, Eq665DeterminantIsE) {
+TEST(ClosedFormJacobians, Eq665DeterminantIsE) {
   double worst = 0, printed_gap = INFINITY, printed_largest = 0, printed_matrix_gap = INFINITY;
   for (double theta : {25.0, 40.0, 55.0}) {
     for (double e : {0.0, 0.3, 0.7, 0.95, 1.0}) {
@@ -314,7 +314,7 @@ double square_minimum_amplitude(double e, OrbitLabel label) {
 }
 
 // (6.67): single steps of B~ identify M~_1 as the step leaving the right edge.
-TEST(closed_form_jacobians, Eq667FirstMatrixIsTheStepLeavingTheRightEdge) {
+TEST(ClosedFormJacobians, Eq667FirstMatrixIsTheStepLeavingTheRightEdge) {
   double worst = 0, printed_smallest = INFINITY, printed_largest = 0;
   for (auto [n, m] : kSquareLabels) {
     if (n == 2 * m - 1) continue;  // eta = nu: both steps are the same matrix
@@ -358,7 +358,7 @@ TEST(closed_form_jacobians, Eq667FirstMatrixIsTheStepLeavingTheRightEdge) {
 
 // (6.66)-(6.67): M~_2 M~_1 is the two-step return map's Jacobian once beta and
 // entry (2,3) are corrected; as printed it is right only for eta = nu.
-TEST(closed_form_jacobians, Eq667ProductMatchesTheDoubleReturnMap) {
+TEST(ClosedFormJacobians, Eq667ProductMatchesTheDoubleReturnMap) {
   double worst = 0, printed_gap = INFINITY, printed_largest = 0, printed_equal = 0;
   for (auto [n, m] : kSquareLabels) {
     for (double e : {0.3, 0.6, 0.9}) {

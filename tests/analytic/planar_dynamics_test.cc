@@ -36,7 +36,7 @@ class RampMotion final : public Motion {
 
 // Elastic, unactuated: nothing exchanges energy with the puck, so g y + |v|^2/2
 // must be the same after every impact, with the pivots apart and a real disc.
-TEST(planar_dynamics, ConservesEnergyWhenElasticAndAtRest) {
+TEST(PlanarDynamics, ConservesEnergyWhenElasticAndAtRest) {
   const PlanarModel model = make_model(0.10, 0.02, 1.0, 1.0);
   FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
@@ -90,7 +90,7 @@ void expect_moving_arm_law(Edge edge, double mu_dot, double e) {
   EXPECT_NEAR(event.velocity_before.dot(pose.normal), -w, 1e-9);
 }
 
-TEST(planar_dynamics, MovingArmImpactFollowsNewtonsLaw) {
+TEST(PlanarDynamics, MovingArmImpactFollowsNewtonsLaw) {
   expect_moving_arm_law(Edge::kRight, 0.8, 0.7);   // closing: a harder rebound
   expect_moving_arm_law(Edge::kLeft, 0.8, 0.7);
   expect_moving_arm_law(Edge::kLeft, -1.5, 0.5);   // opening: a softer one
@@ -98,7 +98,7 @@ TEST(planar_dynamics, MovingArmImpactFollowsNewtonsLaw) {
 }
 
 // A puck dropped between separated pivots never meets an arm's face.
-TEST(planar_dynamics, PuckDroppedThroughTheGapIsLost) {
+TEST(PlanarDynamics, PuckDroppedThroughTheGapIsLost) {
   const PlanarModel model = make_model(0.10, 0.005, 0.6, 0.7);
   FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
@@ -111,7 +111,7 @@ TEST(planar_dynamics, PuckDroppedThroughTheGapIsLost) {
   EXPECT_DOUBLE_EQ(event.state.position.x(), 0.01);  // it fell straight down
 }
 
-TEST(planar_dynamics, PuckThrownOverAnArmsEndIsLost) {
+TEST(PlanarDynamics, PuckThrownOverAnArmsEndIsLost) {
   const PlanarModel model = make_model(0.10, 0.01, 0.5, 0.7);
   FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
@@ -126,7 +126,7 @@ TEST(planar_dynamics, PuckThrownOverAnArmsEndIsLost) {
   EXPECT_GT(event.state.position.y(), 0.5 * std::cos(kTheta));
 }
 
-TEST(planar_dynamics, SearchEndsAtAFiniteHorizon) {
+TEST(PlanarDynamics, SearchEndsAtAFiniteHorizon) {
   const PlanarModel model = make_model(0.10, 0.01, 0.5, 0.7);
   FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};
@@ -149,7 +149,7 @@ TEST(planar_dynamics, SearchEndsAtAFiniteHorizon) {
 
 // A disc of radius r dropped onto a fixed arm touches it when its centre is r
 // from the arm's line: (x - d/2)(-cos) + y sin = r, reached at t = sqrt(2 (y0 - y)/g).
-TEST(planar_dynamics, DiscTouchesWhenItsCentreIsOneRadiusFromTheArm) {
+TEST(PlanarDynamics, DiscTouchesWhenItsCentreIsOneRadiusFromTheArm) {
   const double r = 0.03, d = 0.10, x = 0.2, y0 = 0.6;
   const PlanarModel model = make_model(d, r, 0.8, 0.7);
   FixedMotion rest;
@@ -171,7 +171,7 @@ TEST(planar_dynamics, DiscTouchesWhenItsCentreIsOneRadiusFromTheArm) {
 }
 
 // e = 0 on a fixed arm: the puck keeps no normal velocity and stays in contact.
-TEST(planar_dynamics, PlasticImpactOnAFixedArmSticks) {
+TEST(PlanarDynamics, PlasticImpactOnAFixedArmSticks) {
   const PlanarModel model = make_model(0.10, 0.01, 0.8, 0.0);
   FixedMotion rest;
   const EdgeMotions motions{&rest, &rest};

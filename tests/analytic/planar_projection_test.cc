@@ -23,7 +23,7 @@ PlanarModel make_model(double theta_deg, double d, double r, double L, double e)
 }
 
 // O is one radius from both nominal arm lines, on the inner side.
-TEST(planar_projection, VirtualVertexIsOneRadiusFromBothArms) {
+TEST(PlanarProjection, VirtualVertexIsOneRadiusFromBothArms) {
   const PlanarGeometry geometry = make_model(35.0, 0.10, 0.02, 0.6, 0.7).geometry;
   const Eigen::Vector2d O = virtual_vertex(geometry);
   for (const Edge edge : {Edge::kRight, Edge::kLeft}) {
@@ -34,7 +34,7 @@ TEST(planar_projection, VirtualVertexIsOneRadiusFromBothArms) {
 
 // Forward(inverse(x)) = x on a rotated arm, and the placed centre is on the
 // actual arm's centre line (one radius from the arm, the arm as it is at t).
-TEST(planar_projection, RoundTripOnARotatedArm) {
+TEST(PlanarProjection, RoundTripOnARotatedArm) {
   const PlanarGeometry geometry = make_model(40.0, 0.10, 0.02, 0.8, 0.7).geometry;
   const SinusoidalMotion right(deg_to_rad(5.0), 3.0, 0.4), left(deg_to_rad(-3.0), 3.0, 1.0);
   const EdgeMotions motions{&right, &left};
@@ -56,7 +56,7 @@ double relative(double a, double b, double scale) { return std::abs(a - b) / sca
 
 // With the arms at rest the small-amplitude assumption is no assumption: the
 // planar model's impact (r = 0, d = 0) must be the maps' step, to rounding.
-TEST(planar_projection, FixedArmImpactEqualsTheMapStep) {
+TEST(PlanarProjection, FixedArmImpactEqualsTheMapStep) {
   const PlanarModel model = make_model(40.0, 0.0, 0.0, 5.0, 0.6);
   const WedgeModel wedge = wedge_model_of(model);
   FixedMotion rest;
@@ -123,7 +123,7 @@ OneStepError one_step_error(double amplitude_rad) {
 // opposite sign that cancels the first near A = 3 deg, so its halvings are
 // asserted from A = 1 deg down, where the first order dominates; t, R and Vr
 // are monotone over the whole range.
-TEST(planar_projection, RotationalMapIsTheSmallAmplitudeLimit) {
+TEST(PlanarProjection, RotationalMapIsTheSmallAmplitudeLimit) {
   const std::array<double, 6> amplitudes_deg{4.0, 2.0, 1.0, 0.5, 0.25, 0.125};
   std::array<OneStepError, 6> errors;
   std::ostringstream table;

@@ -143,6 +143,41 @@ TEST(WiperCli, AnUnstableOrbitLosesThePuckAndKeepsTheRecord) {
   std::filesystem::remove_all(dir);
 }
 
+double quantity(const json& report, const std::string& name) {
+  for (const json& q : report["quantities"])
+    if (q["name"] == name) return q["value"].get<double>();
+  ADD_FAILURE() << "no quantity '" << name << "'";
+  return NAN;
+}
+
+// With the thesis's geometry (point puck, one pivot) the exact planar model's
+// periodic orbit is the map's: at mu = 0 both see the same edge, at the same
+// velocity R mu_dot. Only the rate of convergence differs.
+TEST(WiperCli, ExactPlanarModelSettlesOnTheMapsOrbit) {
+  const auto dir = fresh_directory("planar");
+  const CommandResult result = run_wiper(
+      "analytic iterate --model planar --amplitude-deg 9 --returns 400 --no-plot --json --out " +
+      dir.string());
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json report = json::parse(result.out);
+  EXPECT_LT(quantity(report, "steady mismatch to the map's orbit (last quarter)"), 1e-9);
+  EXPECT_NEAR(quantity(report, "steady flight time (mean of the last quarter)"), 1.0 / 1.1, 1e-9);
+  EXPECT_LT(quantity(report, "final error"), 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperCli, ExactPlanarModelLosesAPuckThatFliesOverShortArms) {
+  const auto dir = fresh_directory("planar-lost");
+  // The orbit's impacts are 0.97 m from the vertex; arms of 0.5 m cannot hold it.
+  const CommandResult result = run_wiper(
+      "analytic iterate --model planar --amplitude-deg 9 --arm-length-m 0.5 --no-plot --out " +
+      dir.string());
+  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
+  EXPECT_NE(result.err.find("over the end"), std::string::npos) << result.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "impacts.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WiperCli, AnUnwritableOutputDirectoryIsAClearError) {
   const CommandResult result =
       run_wiper("analytic iterate --amplitude-deg 9 --no-plot --out /proc/wiper-cannot-write");
