@@ -12,6 +12,7 @@ endif()
 
 option(WIPER_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(WIPER_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(WIPER_WERROR "Treat warnings in the project's code as errors" OFF)
 
 include(cmake/WiperTarget.cmake)
 

@@ -37,5 +37,6 @@ fi
 
 build_type=${WIPER_BUILD_TYPE:-Release}
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+# Warnings are errors in the project's own code (never in dependencies).
+cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" -DWIPER_WERROR=ON >/dev/null
 cmake --build build -j "$jobs"
