@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wedge_test_models.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -25,13 +27,7 @@ using C = EquationForm;
 constexpr double kFdTolerance = 1e-6;
 constexpr double kOmega = 1.1 * kPi;
 
-WedgeModel model_at(double theta_deg, double e) {
-  WedgeModel model;
-  model.theta_rad = deg_to_rad(theta_deg);
-  model.restitution = e;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+WedgeModel model_at(double theta_deg, double e) { return test::wiper_wedge(theta_deg, e); }
 
 double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 

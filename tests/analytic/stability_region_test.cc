@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wedge_test_models.h"
+
 #include <cmath>
 
 #include "analytic/return_map.h"
@@ -11,13 +13,7 @@
 namespace wiper::analytic {
 namespace {
 
-WedgeModel model_at(double theta_deg, double e) {
-  WedgeModel model;
-  model.theta_rad = deg_to_rad(theta_deg);
-  model.restitution = e;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+WedgeModel model_at(double theta_deg, double e) { return test::wiper_wedge(theta_deg, e); }
 
 ScanSettings fine_scan() {
   ScanSettings settings;

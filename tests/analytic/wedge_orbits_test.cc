@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wedge_test_models.h"
+
 #include <cmath>
 #include <tuple>
 
@@ -13,13 +15,7 @@
 namespace wiper::analytic {
 namespace {
 
-WedgeModel model_at(double theta_deg, double e) {
-  WedgeModel model;
-  model.theta_rad = deg_to_rad(theta_deg);
-  model.restitution = e;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+WedgeModel model_at(double theta_deg, double e) { return test::wiper_wedge(theta_deg, e); }
 
 double relative_residual(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return (a - b).norm() / std::max(1.0, b.norm());
