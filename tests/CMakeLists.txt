@@ -18,4 +18,17 @@ foreach(source ${analytic_tests})
   wiper_add_test(analytic_${stem} LABEL unit SOURCES ${source} LIBS wiper_analytic)
 endforeach()
 
+file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
+foreach(source ${controller_tests})
+  get_filename_component(stem ${source} NAME_WE)
+  wiper_add_test(controllers_${stem} LABEL unit SOURCES ${source} LIBS wiper_controllers)
+endforeach()
+
+# Closed loops: controllers on the analytic plants, through the sensors.
+file(GLOB run_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*_test.cc)
+foreach(source ${run_tests})
+  get_filename_component(stem ${source} NAME_WE)
+  wiper_add_test(run_${stem} LABEL unit SOURCES ${source} LIBS wiper_run wiper_analytic wiper_report)
+endforeach()
+
 add_subdirectory(cli)

@@ -7,8 +7,6 @@
 
 namespace wiper::analytic {
 
-const char* to_string(Edge edge) { return edge == Edge::kRight ? "right" : "left"; }
-
 double WedgeModel::alpha() const { return std::tan(theta_rad); }
 
 void WedgeModel::validate() const {

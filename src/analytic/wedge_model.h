@@ -14,11 +14,9 @@
 
 #include <string>
 
-namespace wiper::analytic {
+#include "core/edge.h"
 
-enum class Edge { kRight, kLeft };
-constexpr Edge other(Edge edge) { return edge == Edge::kRight ? Edge::kLeft : Edge::kRight; }
-const char* to_string(Edge edge);
+namespace wiper::analytic {
 
 struct WedgeModel {
   double theta_rad = 0.6981317007977318;  // 40 deg

@@ -2,6 +2,7 @@
 # Depends on nothing of ours.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(wiper_core
+  control_types.cc
   parameter_error.cc
   units.cc
 )

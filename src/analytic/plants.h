@@ -1,0 +1,112 @@
+#pragma once
+// The analytic plants: the thesis's models behind the Plant interface
+// (core/plant.h), so that a controller drives them exactly as it drives the
+// physics. The arms are ideal: between two ticks each follows its command's
+// quadratic exactly (infinite mass, no motor), and the impacts are found
+// exactly against that motion.
+//
+//   BallPlant          the 1D ball on its paddle: exact model (3.4)-(3.6) or
+//                      the small-amplitude map (Holmes)
+//   SquareWedgePlant   the square wedge with edges sliding along their normals
+//                      (Fig. 5.4): two independent exact balls, one per edge,
+//                      each under g / sqrt(2) (Sections 5.2 and 7.2)
+//   WiperMapPlant      Wiper on the rotational map B~ (6.59)-(6.61): the flight
+//                      (6.2)-(6.5) in the fixed wedge, the impact rule on the arm
+//                      at its commanded angle and rate
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analytic/ball_model.h"
+#include "analytic/wedge_model.h"
+#include "core/plant.h"
+
+namespace wiper::analytic {
+
+enum class BallDynamicsKind { kExact, kMap };
+
+struct BallPlantConfig {
+  BallModel model;                       // TRUE g and e
+  BallDynamicsKind dynamics = BallDynamicsKind::kExact;
+  double paddle_min_m = -0.5, paddle_max_m = 0.5;  // the arm range reported to controllers
+  double t0_s = 0;
+  // The ball's free start: thrown at t0 from height s0 with velocity v0, the
+  // paddle at rest at paddle0.
+  double ball_height_m = 0.3, ball_velocity_mps = 0.0, paddle_position_m = 0.0;
+};
+
+class BallPlant final : public Plant {
+ public:
+  explicit BallPlant(const BallPlantConfig& config);  // validates (ParameterError)
+  PlantConstants nominal_constants() const override;
+  double time_s() const override { return t_; }
+  ArmMeasurement measure_arms() const override;
+  PlantStatus advance(double t_end_s, const ArmCommand& command,
+                      std::vector<TrueImpact>& impacts) override;
+  std::string lost_reason() const override { return lost_reason_; }
+  // Ground truth for tests and recorders (never for controllers).
+  BallState flight_origin() const { return origin_; }
+
+ private:
+  BallPlantConfig config_;
+  double t_;
+  ArmSetpoint paddle_;   // the quadratic in force since t_
+  BallState origin_;     // the ball's last impact (or throw): t, height, velocity
+  std::string lost_reason_;
+};
+
+struct SquareWedgePlantConfig {
+  double g_mps2 = 2.5390;      // table-plane gravity; each axis feels g / sqrt(2)
+  double restitution = 0.7;    // TRUE e
+  double edge_min_m = -0.5, edge_max_m = 0.5;
+  double t0_s = 0;
+  // The free start along each edge's normal axis: height above the edge, velocity.
+  double height_m[2] = {0.3, 0.3};
+  double velocity_mps[2] = {0.0, 0.0};
+};
+
+class SquareWedgePlant final : public Plant {
+ public:
+  explicit SquareWedgePlant(const SquareWedgePlantConfig& config);
+  PlantConstants nominal_constants() const override;
+  double time_s() const override;
+  ArmMeasurement measure_arms() const override;
+  PlantStatus advance(double t_end_s, const ArmCommand& command,
+                      std::vector<TrueImpact>& impacts) override;
+  std::string lost_reason() const override;
+
+ private:
+  SquareWedgePlantConfig config_;
+  std::unique_ptr<BallPlant> axes_[2];
+};
+
+struct WiperMapPlantConfig {
+  WedgeModel model;                   // TRUE theta, e, g
+  double arm_min_rad = -0.6, arm_max_rad = 0.6;
+  WedgeMapState start;                // the puck just after an impact (the map's state)
+  double arm_length_m = 1.2;          // beyond R cos(theta) > length the puck is lost
+};
+
+class WiperMapPlant final : public Plant {
+ public:
+  explicit WiperMapPlant(const WiperMapPlantConfig& config);
+  PlantConstants nominal_constants() const override;
+  double time_s() const override { return t_; }
+  ArmMeasurement measure_arms() const override;
+  PlantStatus advance(double t_end_s, const ArmCommand& command,
+                      std::vector<TrueImpact>& impacts) override;
+  std::string lost_reason() const override { return lost_reason_; }
+  const WedgeMapState& last_impact() const { return state_; }  // ground truth
+
+ private:
+  WiperMapPlantConfig config_;
+  double t_;
+  ArmSetpoint arms_[2];
+  WedgeMapState state_;
+  double next_impact_s_;     // the flight (6.5) fixes it at each impact
+  std::string lost_reason_;
+  void schedule_next_impact();
+};
+
+}  // namespace wiper::analytic

@@ -1,0 +1,52 @@
+#pragma once
+// The interface every plant offers to a closed loop: the analytic plants (maps
+// and exact event-driven models) and the physics plant implement it alike, so a
+// controller cannot tell which one it drives.
+//
+//   inputs   ArmCommand at each control tick (held as quadratic feed-forward
+//            until the next tick)
+//   outputs  ArmMeasurement (the arms' own sensors), and the TRUE impacts of the
+//            step, which go to the recorder and to an impact sensor, never to
+//            the controller directly
+//
+// A plant owns its state; its parameters are fixed at construction.
+
+#include <string>
+#include <vector>
+
+#include "core/control_types.h"
+
+namespace wiper {
+
+// Ground truth of one impact, for recorders and sensors.
+struct TrueImpact {
+  double t_s = 0;
+  int arm = 0;
+  double contact_position = 0;         // where on the arm: distance from the pivot [m], or s [m]
+  double normal_velocity_before = 0;   // object relative to the arm, toward it (< 0) [m/s]
+  double normal_velocity_after = 0;    // after the impact (> 0) [m/s]
+  double arm_position = 0;             // intrinsic arm position at the impact
+  double arm_velocity = 0;
+};
+
+enum class PlantStatus {
+  kRunning,
+  kLost,  // the object left the plant's domain; lost_reason() says how
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  // The nominal constants of this plant (true geometry, true e): a scenario
+  // derives the controller's estimates from them.
+  virtual PlantConstants nominal_constants() const = 0;
+  virtual double time_s() const = 0;
+  virtual ArmMeasurement measure_arms() const = 0;
+  // Advances from time_s() to t_end_s with each arm following the command's
+  // quadratic from time_s(); appends the impacts in (time_s(), t_end_s].
+  virtual PlantStatus advance(double t_end_s, const ArmCommand& command,
+                              std::vector<TrueImpact>& impacts) = 0;
+  virtual std::string lost_reason() const = 0;
+};
+
+}  // namespace wiper

@@ -1,0 +1,91 @@
+#include "run/closed_loop.h"
+
+#include <cmath>
+#include <exception>
+
+namespace wiper::run {
+
+const char* to_string(RunOutcome outcome) {
+  switch (outcome) {
+    case RunOutcome::kCompleted: return "completed";
+    case RunOutcome::kLost: return "lost";
+    case RunOutcome::kControllerFault: return "controller-fault";
+  }
+  return "?";
+}
+
+namespace {
+
+bool outside_range(const ArmCommand& command, const PlantConstants& constants) {
+  for (int i = 0; i < constants.arm_count; ++i)
+    if (command.arms[i].position < constants.arm_min[i] || command.arms[i].position > constants.arm_max[i])
+      return true;
+  return false;
+}
+
+// The arms cannot leave their range whatever a controller asks: clamp, and count.
+ArmCommand within_range(ArmCommand command, const PlantConstants& constants) {
+  for (int i = 0; i < constants.arm_count; ++i) {
+    ArmSetpoint& s = command.arms[i];
+    if (s.position < constants.arm_min[i]) s = {constants.arm_min[i], 0.0, 0.0};
+    if (s.position > constants.arm_max[i]) s = {constants.arm_max[i], 0.0, 0.0};
+  }
+  return command;
+}
+
+}  // namespace
+
+ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
+                                 sensors::ImpactSensor& sensor,
+                                 const PlantConstants& controller_constants,
+                                 const ClosedLoopOptions& options) {
+  ClosedLoopResult result;
+  const PlantConstants limits = plant.nominal_constants();
+  const double t_start = plant.time_s();
+  const double t_stop = t_start + options.duration_s;
+  std::vector<ImpactEvent> ready;
+  std::vector<TrueImpact> fresh;
+  try {
+    controller.reset(controller_constants, t_start);
+    // Ticks are counted, not accumulated, so that time carries no rounding drift.
+    for (long tick = 0;; ++tick) {
+      const double t = t_start + static_cast<double>(tick) * options.tick_s;
+      if (t >= t_stop || static_cast<int>(result.true_impacts.size()) >= options.max_impacts) break;
+      ready.clear();
+      sensor.collect(t, ready);
+      for (const ImpactEvent& event : ready) {
+        controller.on_impact(event);
+        result.measured_impacts.push_back(event);
+      }
+      ArmCommand command = controller.on_tick(plant.measure_arms());
+      if (!is_finite(command, limits.arm_count)) {
+        result.outcome = RunOutcome::kControllerFault;
+        result.reason = "the controller returned a non-finite command at t = " + std::to_string(t) + " s";
+        break;
+      }
+      if (outside_range(command, limits)) {
+        ++result.clamped_commands;
+        command = within_range(command, limits);
+      }
+      fresh.clear();
+      const PlantStatus status =
+          plant.advance(t_start + static_cast<double>(tick + 1) * options.tick_s, command, fresh);
+      for (const TrueImpact& impact : fresh) {
+        sensor.observe(impact);
+        result.true_impacts.push_back(impact);
+      }
+      if (status == PlantStatus::kLost) {
+        result.outcome = RunOutcome::kLost;
+        result.reason = plant.lost_reason();
+        break;
+      }
+    }
+  } catch (const std::exception& error) {
+    result.outcome = RunOutcome::kControllerFault;
+    result.reason = std::string("the controller failed: ") + error.what();
+  }
+  result.end_time_s = plant.time_s();
+  return result;
+}
+
+}  // namespace wiper::run

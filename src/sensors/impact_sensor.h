@@ -1,0 +1,51 @@
+#pragma once
+// Impact sensors: the only path from the plant's true impacts to a controller.
+// The ideal sensor reports every impact at its true instant; a faulty one, like
+// the real accelerometers, reports late (latency, jitter, occasional late
+// detections), misses some impacts and reports spurious ones. Every random
+// draw comes from the model's seed, so a run is reproducible.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/control_types.h"
+#include "core/plant.h"
+
+namespace wiper::sensors {
+
+struct ImpactSensorModel {
+  double latency_s = 0;           // every detection is this late
+  double jitter_s = 0;            // plus a uniform draw in [0, jitter]
+  double miss_probability = 0;    // a true impact goes unreported
+  double false_rate_hz = 0;       // spurious detections (Poisson), on a random arm
+  double late_probability = 0;    // a detection comes late_delay_s later than usual
+  double late_delay_s = 0.05;
+  std::uint64_t seed = 1;
+  void validate() const;          // probabilities in [0, 1], times >= 0 (ParameterError)
+};
+
+class ImpactSensor {
+ public:
+  ImpactSensor(const ImpactSensorModel& model, int arm_count);
+  // A true impact happened: schedule its detection (or drop it).
+  void observe(const TrueImpact& impact);
+  // Moves to time t_s: appends, in time order, the detections that are
+  // available by then (their report time <= t_s), spurious ones included.
+  void collect(double t_s, std::vector<ImpactEvent>& ready);
+
+ private:
+  struct Pending {
+    double available_s;
+    ImpactEvent event;
+  };
+  ImpactSensorModel model_;
+  int arm_count_;
+  std::mt19937_64 random_;
+  std::vector<Pending> pending_;
+  double next_false_s_;
+  double uniform();
+  void schedule_next_false(double after_s);
+};
+
+}  // namespace wiper::sensors
