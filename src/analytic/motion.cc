@@ -27,6 +27,15 @@ double SinusoidalMotion::sampling_step_s() const {
 
 double FixedMotion::sampling_step_s() const { return std::numeric_limits<double>::infinity(); }
 
+MotionSample QuadraticMotion::at(double t_s) const {
+  const double tau = t_s - t0_;
+  return {position_ + velocity_ * tau + 0.5 * acceleration_ * tau * tau,
+          velocity_ + acceleration_ * tau, acceleration_};
+}
+
+// A quadratic is sampled exactly by its own Taylor expansion: no step limit.
+double QuadraticMotion::sampling_step_s() const { return std::numeric_limits<double>::infinity(); }
+
 double ConstantRateMotion::sampling_step_s() const {
   return std::numeric_limits<double>::infinity();
 }

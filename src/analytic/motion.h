@@ -64,4 +64,17 @@ class ConstantRateMotion final : public Motion {
   double rate_;
 };
 
+// The quadratic an ideal arm follows between two control ticks:
+// position + velocity (t - t0) + acceleration (t - t0)^2 / 2.
+class QuadraticMotion final : public Motion {
+ public:
+  QuadraticMotion(double t0_s, double position, double velocity, double acceleration)
+      : t0_(t0_s), position_(position), velocity_(velocity), acceleration_(acceleration) {}
+  MotionSample at(double t_s) const override;
+  double sampling_step_s() const override;
+
+ private:
+  double t0_, position_, velocity_, acceleration_;
+};
+
 }  // namespace wiper::analytic
