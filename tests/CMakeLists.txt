@@ -24,6 +24,12 @@ foreach(source ${controller_tests})
   wiper_add_test(controllers_${stem} LABEL unit SOURCES ${source} LIBS wiper_controllers)
 endforeach()
 
+file(GLOB sensor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*_test.cc)
+foreach(source ${sensor_tests})
+  get_filename_component(stem ${source} NAME_WE)
+  wiper_add_test(sensors_${stem} LABEL unit SOURCES ${source} LIBS wiper_sensors)
+endforeach()
+
 # Closed loops: controllers on the analytic plants, through the sensors.
 file(GLOB run_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*_test.cc)
 foreach(source ${run_tests})

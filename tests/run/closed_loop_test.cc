@@ -1,0 +1,120 @@
+#include "run/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "analytic/plants.h"
+
+namespace wiper::run {
+namespace {
+
+// A controller that holds its arms and remembers what it was given.
+class Recorder : public controllers::Controller {
+ public:
+  void reset(const PlantConstants& constants, double) override { constants_ = constants; }
+  void on_impact(const ImpactEvent& event) override { events.push_back({event, last_tick_s}); }
+  ArmCommand on_tick(const ArmMeasurement& arms) override {
+    last_tick_s = arms.t_s;
+    ++ticks;
+    return command;
+  }
+  struct Delivery {
+    ImpactEvent event;
+    double delivered_after_tick_s;
+  };
+  std::vector<Delivery> events;
+  double last_tick_s = -1;
+  long ticks = 0;
+  ArmCommand command;
+  PlantConstants constants_;
+};
+
+analytic::BallPlant dropped_ball(double e = 0.9, double height_m = 0.4) {
+  analytic::BallPlantConfig config;
+  config.model.restitution = e;
+  config.ball_height_m = height_m;
+  return analytic::BallPlant(config);
+}
+
+TEST(ClosedLoop, DeliversEachMeasuredImpactAtTheNextTick) {
+  auto plant = dropped_ball();
+  Recorder controller;
+  sensors::ImpactSensorModel model;
+  model.latency_s = 2.5e-3;
+  sensors::ImpactSensor sensor(model, 1);
+  ClosedLoopOptions options;
+  options.duration_s = 3.0;
+  const ClosedLoopResult result =
+      run_closed_loop(plant, controller, sensor, plant.nominal_constants(), options);
+  EXPECT_EQ(result.outcome, RunOutcome::kCompleted);
+  ASSERT_GE(result.true_impacts.size(), 3u);
+  ASSERT_EQ(controller.events.size(), result.measured_impacts.size());
+  for (size_t i = 0; i < controller.events.size(); ++i) {
+    const double detected = controller.events[i].event.t_s;
+    EXPECT_NEAR(detected, result.true_impacts[i].t_s + 2.5e-3, 1e-12);
+    // Delivered before the first tick at or after the detection, not earlier.
+    const double tick_after = controller.events[i].delivered_after_tick_s + options.tick_s;
+    EXPECT_GE(tick_after + 1e-12, detected);
+    EXPECT_LT(tick_after, detected + options.tick_s + 1e-12);
+  }
+  EXPECT_EQ(controller.ticks, 3000);
+}
+
+class NaNController : public Recorder {
+  ArmCommand on_tick(const ArmMeasurement&) override {
+    ArmCommand broken;
+    broken.arms[0].position = std::numeric_limits<double>::quiet_NaN();
+    return broken;
+  }
+};
+
+class ThrowingController : public Recorder {
+  ArmCommand on_tick(const ArmMeasurement& arms) override {
+    if (arms.t_s > 0.5) throw std::runtime_error("broken");
+    return {};
+  }
+};
+
+TEST(ClosedLoop, AControllerFaultEndsTheRunWithAReason) {
+  for (int which = 0; which < 2; ++which) {
+    auto plant = dropped_ball();
+    NaNController nan;
+    ThrowingController thrower;
+    controllers::Controller& controller = which == 0 ? static_cast<controllers::Controller&>(nan) : thrower;
+    sensors::ImpactSensor sensor({}, 1);
+    const ClosedLoopResult result =
+        run_closed_loop(plant, controller, sensor, plant.nominal_constants(), {});
+    EXPECT_EQ(result.outcome, RunOutcome::kControllerFault);
+    EXPECT_NE(result.reason.find(which == 0 ? "non-finite" : "broken"), std::string::npos) << result.reason;
+  }
+}
+
+TEST(ClosedLoop, ClampsCommandsOutsideTheArmRange) {
+  auto plant = dropped_ball(0.9, 2.0);  // high enough not to meet the paddle in 0.1 s
+  Recorder controller;
+  controller.command.arms[0].position = 2.0;  // the paddle's range is [-0.5, 0.5]
+  sensors::ImpactSensor sensor({}, 1);
+  ClosedLoopOptions options;
+  options.duration_s = 0.1;
+  const ClosedLoopResult result =
+      run_closed_loop(plant, controller, sensor, plant.nominal_constants(), options);
+  EXPECT_EQ(result.clamped_commands, 100);
+  EXPECT_DOUBLE_EQ(plant.measure_arms().arms[0].position, 0.5);
+}
+
+TEST(ClosedLoop, ALostPlantEndsTheRunAndKeepsTheRecord) {
+  auto plant = dropped_ball(0.0);  // e = 0: the ball stays on the paddle at its first impact
+  Recorder controller;
+  sensors::ImpactSensor sensor({}, 1);
+  const ClosedLoopResult result =
+      run_closed_loop(plant, controller, sensor, plant.nominal_constants(), {});
+  EXPECT_EQ(result.outcome, RunOutcome::kLost);
+  EXPECT_NE(result.reason.find("sticking"), std::string::npos) << result.reason;
+  EXPECT_EQ(result.true_impacts.size(), 1u);
+}
+
+}  // namespace
+}  // namespace wiper::run
