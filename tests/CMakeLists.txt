@@ -18,10 +18,17 @@ foreach(source ${analytic_tests})
   wiper_add_test(analytic_${stem} LABEL unit SOURCES ${source} LIBS wiper_analytic)
 endforeach()
 
+add_subdirectory(plugins)
+
 file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
 foreach(source ${controller_tests})
   get_filename_component(stem ${source} NAME_WE)
   wiper_add_test(controllers_${stem} LABEL unit SOURCES ${source} LIBS wiper_controllers)
+  target_compile_definitions(controllers_${stem} PRIVATE
+    WIPER_EXAMPLE_PLUGIN="$<TARGET_FILE:example_plugin>"
+    WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
+    WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>")
+  add_dependencies(controllers_${stem} example_plugin wrong_version_plugin no_entry_plugin)
 endforeach()
 
 file(GLOB sensor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*_test.cc)

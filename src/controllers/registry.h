@@ -17,7 +17,8 @@
 namespace wiper::controllers {
 
 struct ControllerSpec {
-  std::string name;                               // a registered name
+  std::string name;                               // a registered name...
+  std::string plugin_path;                        // ...or an external plugin (plugin_abi.h)
   std::map<std::string, std::string> parameters;  // name -> text, validated on creation
   ReferenceSchedule reference;                    // for tracking controllers
 };
@@ -38,7 +39,8 @@ class ControllerRegistry {
   const ControllerInfo* find(const std::string& name) const;
   std::vector<std::string> names() const;
   // Validates the spec for `plant` (unknown name, wrong plant, bad parameter or
-  // reference: ParameterError) and creates the controller.
+  // reference: ParameterError) and creates the controller; with a plugin_path,
+  // loads the external controller instead (the plugin validates its parameters).
   std::unique_ptr<Controller> create(const ControllerSpec& spec, PlantKind plant) const;
 
  private:
