@@ -80,9 +80,24 @@ PlantStatus BallPlant::advance(double t_end_s, const ArmCommand& command,
                                std::vector<TrueImpact>& impacts) {
   if (!lost_reason_.empty()) return PlantStatus::kLost;
   const double g = config_.model.g_mps2, e = config_.model.restitution;
-  ArmSetpoint paddle = command.arms[0];  // anchored at t_
+  const ArmSetpoint paddle = command.arms[0];  // anchored at t_
+  const auto finish = [&](PlantStatus status) {
+    const double tau = t_end_s - t_;
+    paddle_ = {position_at(paddle, tau), velocity_at(paddle, tau), paddle.acceleration};
+    // A resting ball rides the paddle: its flight origin moves with it.
+    if (resting_) origin_ = {t_end_s, paddle_.position, paddle_.velocity};
+    t_ = t_end_s;
+    return status;
+  };
+  // A resting ball takes off when the paddle falls away faster than gravity
+  // (the command's acceleration holds for the whole tick).
+  if (resting_) {
+    if (!(paddle.acceleration < -g)) return finish(PlantStatus::kRunning);
+    resting_ = false;
+    origin_ = {t_, position_at(paddle, 0.0), velocity_at(paddle, 0.0)};
+  }
   double t = t_;
-  while (true) {
+  for (int impacts_this_tick = 0;; ++impacts_this_tick) {
     const double tau_ball = t - origin_.t_s, tau_paddle = t - t_;
     const double ball = origin_.s_m + origin_.v_mps * tau_ball - 0.5 * g * tau_ball * tau_ball;
     const double ball_rate = origin_.v_mps - g * tau_ball;
@@ -109,20 +124,25 @@ PlantStatus BallPlant::advance(double t_end_s, const ArmCommand& command,
     const double v_after = (1.0 + e) * s_dot - e * v_before;  // (3.5)
     impacts.push_back({t_impact, 0, s, v_before - s_dot, v_after - s_dot, s, s_dot});
     origin_ = {t_impact, s, v_after};
+    if (config_.dynamics == BallDynamicsKind::kMap && !(v_after > 0.0)) {
+      // Holmes' map flies the ball 2 v / g: a ball leaving downward has no flight.
+      lost_reason_ = "the ball leaves the paddle downward (v = " + std::to_string(v_after) +
+                     " m/s): outside the small-amplitude map's domain";
+      return finish(PlantStatus::kLost);
+    }
     // A ball that leaves slower than kRestSpeed would bounce ever faster
-    // (Zeno's chatter of the inelastic ball): it has come to rest on the paddle.
+    // (the chatter of an inelastic ball, infinitely many impacts in finite
+    // time): it comes to rest on the paddle, and rides it until released.
     constexpr double kRestSpeed = 1e-6;
-    if (!(v_after - s_dot > kRestSpeed) && paddle.acceleration >= -g) {
-      lost_reason_ = "the ball rests on the paddle (sticking) at t = " + std::to_string(t_impact) + " s";
-      t_ = t_end_s;
-      paddle_ = {position_at(paddle, t_end_s - t_), velocity_at(paddle, t_end_s - t_), paddle.acceleration};
-      return PlantStatus::kLost;
+    constexpr int kChatterImpacts = 1000;
+    if ((!(v_after - s_dot > kRestSpeed) || impacts_this_tick >= kChatterImpacts) &&
+        !(paddle.acceleration < -g)) {
+      resting_ = true;
+      return finish(PlantStatus::kRunning);
     }
     t = t_impact;
   }
-  paddle_ = {position_at(paddle, t_end_s - t_), velocity_at(paddle, t_end_s - t_), paddle.acceleration};
-  t_ = t_end_s;
-  return PlantStatus::kRunning;
+  return finish(PlantStatus::kRunning);
 }
 
 }  // namespace wiper::analytic

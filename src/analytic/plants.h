@@ -6,7 +6,9 @@
 // exactly against that motion.
 //
 //   BallPlant          the 1D ball on its paddle: exact model (3.4)-(3.6) or
-//                      the small-amplitude map (Holmes)
+//                      the small-amplitude map (Holmes); an exact ball that
+//                      stops bouncing rests on the paddle until the paddle
+//                      falls away faster than g
 //   SquareWedgePlant   the square wedge with edges sliding along their normals
 //                      (Fig. 5.4): two independent exact balls, one per edge,
 //                      each under g / sqrt(2) (Sections 5.2 and 7.2)
@@ -47,12 +49,14 @@ class BallPlant final : public Plant {
   std::string lost_reason() const override { return lost_reason_; }
   // Ground truth for tests and recorders (never for controllers).
   BallState flight_origin() const { return origin_; }
+  bool ball_resting() const { return resting_; }
 
  private:
   BallPlantConfig config_;
   double t_;
   ArmSetpoint paddle_;   // the quadratic in force since t_
   BallState origin_;     // the ball's last impact (or throw): t, height, velocity
+  bool resting_ = false; // the ball lies on the paddle and moves with it
   std::string lost_reason_;
 };
 

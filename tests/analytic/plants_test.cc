@@ -150,3 +150,33 @@ TEST(WiperMapPlant, LosesAPuckThatFliesOverTheArms) {
 
 }  // namespace
 }  // namespace wiper::analytic
+
+namespace wiper::analytic {
+namespace {
+
+// An inelastic ball on a paddle at rest stops bouncing and rests on it; a
+// paddle that then falls away faster than g leaves it behind, in flight.
+TEST(BallPlant, ARestingBallRidesThePaddleUntilItFallsAwayFasterThanG) {
+  BallPlantConfig config;
+  config.model.restitution = 0.0;
+  config.ball_height_m = 0.1;
+  BallPlant plant(config);
+  std::vector<TrueImpact> impacts;
+  for (int k = 0; k < 500; ++k) plant.advance(plant.time_s() + kTick, ArmCommand{}, impacts);
+  EXPECT_EQ(impacts.size(), 1u);
+  EXPECT_TRUE(plant.ball_resting());
+  ArmCommand lift;
+  lift.arms[0] = {0.0, 0.0, 5.0};  // pushing up: the ball rides along
+  plant.advance(plant.time_s() + kTick, lift, impacts);
+  EXPECT_TRUE(plant.ball_resting());
+  EXPECT_NEAR(plant.flight_origin().s_m, 0.5 * 5.0 * kTick * kTick, 1e-15);
+  ArmCommand drop;
+  const ArmSample now = plant.measure_arms().arms[0];
+  drop.arms[0] = {now.position, now.velocity, -2.0 * config.model.g_mps2};
+  plant.advance(plant.time_s() + kTick, drop, impacts);
+  EXPECT_FALSE(plant.ball_resting());
+  EXPECT_GT(plant.flight_origin().s_m - 0.0, 0.0);
+}
+
+}  // namespace
+}  // namespace wiper::analytic

@@ -32,8 +32,10 @@ class Recorder : public controllers::Controller {
   PlantConstants constants_;
 };
 
-analytic::BallPlant dropped_ball(double e = 0.9, double height_m = 0.4) {
+analytic::BallPlant dropped_ball(double e = 0.9, double height_m = 0.4,
+                                 analytic::BallDynamicsKind dynamics = analytic::BallDynamicsKind::kExact) {
   analytic::BallPlantConfig config;
+  config.dynamics = dynamics;
   config.model.restitution = e;
   config.ball_height_m = height_m;
   return analytic::BallPlant(config);
@@ -106,13 +108,15 @@ TEST(ClosedLoop, ClampsCommandsOutsideTheArmRange) {
 }
 
 TEST(ClosedLoop, ALostPlantEndsTheRunAndKeepsTheRecord) {
-  auto plant = dropped_ball(0.0);  // e = 0: the ball stays on the paddle at its first impact
+  // e = 0: the ball leaves its first impact with no speed, which the
+  // small-amplitude map cannot fly.
+  auto plant = dropped_ball(0.0, 0.4, analytic::BallDynamicsKind::kMap);
   Recorder controller;
   sensors::ImpactSensor sensor({}, 1);
   const ClosedLoopResult result =
       run_closed_loop(plant, controller, sensor, plant.nominal_constants(), {});
   EXPECT_EQ(result.outcome, RunOutcome::kLost);
-  EXPECT_NE(result.reason.find("sticking"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("downward"), std::string::npos) << result.reason;
   EXPECT_EQ(result.true_impacts.size(), 1u);
 }
 
