@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/analytic_command.h"
+#include "cli/control_command.h"
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
 #include "core/version.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> action;
   register_analytic_command(app, action);
+  register_control_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
