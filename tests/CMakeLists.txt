@@ -45,3 +45,4 @@ foreach(source ${run_tests})
 endforeach()
 
 add_subdirectory(cli)
+add_subdirectory(physics)

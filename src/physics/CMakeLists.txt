@@ -1,0 +1,14 @@
+# wiper_physics: the Bullet world of the Wiper machine and its Plant. Depends on
+# wiper_core and Bullet (double precision); no bt* type leaves this folder's
+# internal headers (bullet_world.h, world_impl.h).
+find_package(PkgConfig REQUIRED)
+# Debian's BulletConfig.cmake is broken (relative paths); the .pc files work.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+file(GLOB physics_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(wiper_physics ${physics_sources})
+target_link_libraries(wiper_physics PUBLIC wiper_core PRIVATE PkgConfig::BULLET)
+# Bullet's headers as SYSTEM includes: their warnings are not ours.
+target_include_directories(wiper_physics SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS})
+# BT_USE_DOUBLE_PRECISION must match the float64 libraries in every user of Bullet headers.
+target_compile_definitions(wiper_physics PRIVATE BT_USE_DOUBLE_PRECISION)
+wiper_configure_target(wiper_physics)

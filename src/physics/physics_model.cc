@@ -1,0 +1,57 @@
+#include "physics/physics_model.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/parameter_error.h"
+
+namespace wiper::physics {
+
+namespace {
+constexpr double kDegPerRad = 180.0 / std::numbers::pi;
+
+void require_non_negative(const char* name, double value, const char* unit) {
+  require_in_range(name, value, 0.0, INFINITY, Bound::kClosed, Bound::kOpen, unit);
+}
+}  // namespace
+
+double PuckSpec::effective_inertia_kgm2() const {
+  return inertia_kgm2 > 0 ? inertia_kgm2 : 0.5 * mass_kg * radius_m * radius_m;
+}
+
+double ArmSpec::effective_inertia_kgm2() const {
+  return inertia_kgm2 > 0 ? inertia_kgm2
+                          : mass_kg * (length_m * length_m + width_m * width_m) / 12.0;
+}
+
+double PhysicsModel::plane_gravity_mps2() const { return table.g_mps2 * std::sin(table.incline_rad); }
+
+void PhysicsModel::validate() const {
+  require_in_range("theta", theta_rad * kDegPerRad, 0.0, 90.0, Bound::kOpen, Bound::kOpen, "deg");
+  require_in_range("table.incline", table.incline_rad * kDegPerRad, 0.0, 90.0, Bound::kClosed,
+                   Bound::kOpen, "deg");
+  require_in_range("step", step_s, 0.0, 0.01, Bound::kOpen, Bound::kClosed, "s");
+  require_non_negative("pivot_separation", pivot_separation_m, "m");
+  require_non_negative("table.g", table.g_mps2, "m/s^2");
+  require_non_negative("table.drag", table.drag_per_s, "1/s");
+  require_positive("puck.mass", puck.mass_kg, "kg");
+  require_positive("puck.radius", puck.radius_m, "m");
+  require_positive("puck.thickness", puck.thickness_m, "m");
+  require_non_negative("puck.inertia", puck.inertia_kgm2, "kg m^2");
+  require_positive("arm.length", arm.length_m, "m");
+  require_positive("arm.width", arm.width_m, "m");
+  require_positive("arm.height", arm.height_m, "m");
+  require_positive("arm.mass", arm.mass_kg, "kg");
+  require_non_negative("arm.inertia", arm.inertia_kgm2, "kg m^2");
+  require_positive("motor.servo_gain", motor.servo_gain_per_s, "1/s");
+  require_in_range("motor.servo_gain * step", motor.servo_gain_per_s * step_s, 0.0, 0.5,
+                   Bound::kOpen, Bound::kOpen);
+  require_positive("motor.torque_limit", motor.torque_limit_Nm, "N m");
+  require_positive("motor.speed_limit", motor.speed_limit_radps, "rad/s");
+  require_non_negative("motor.rotor_inertia", motor.rotor_inertia_kgm2, "kg m^2");
+  require_in_range("contact.restitution", contact.restitution, 0.0, 1.0, Bound::kClosed,
+                   Bound::kClosed);
+  require_non_negative("contact.friction", contact.friction, "");
+}
+
+}  // namespace wiper::physics

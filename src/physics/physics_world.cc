@@ -1,0 +1,160 @@
+// PhysicsWorld (physics_world.h): the step, the servo, the contact scan and
+// the impact refinement around BulletWorld.
+
+#include "physics/physics_world.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/arm_geometry.h"
+#include "physics/bullet_world.h"
+#include "physics/impact_refinement.h"
+#include "physics/world_impl.h"
+
+namespace wiper::physics {
+
+namespace {
+btVector3 to_bt(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0}; }
+Eigen::Vector2d to_2d(const btVector3& v) { return {v.x(), v.y()}; }
+
+void pre_tick(btDynamicsWorld* world, btScalar) {
+  static_cast<PhysicsWorld::Impl*>(world->getWorldUserInfo())->before_step();
+}
+void post_tick(btDynamicsWorld* world, btScalar) {
+  static_cast<PhysicsWorld::Impl*>(world->getWorldUserInfo())->scan_contacts();
+}
+}  // namespace
+
+double CommandSegment::position(int arm, double t_s) const {
+  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(arm)];
+  const double tau = t_s - t0_s;
+  return s.position + s.velocity * tau + s.acceleration * tau * tau / 2;
+}
+
+double CommandSegment::velocity(int arm, double t_s) const {
+  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(arm)];
+  return s.velocity + s.acceleration * (t_s - t0_s);
+}
+
+PhysicsWorld::Impl::Impl(const PhysicsModel& model, double t0_s, const PuckState& puck,
+                         const std::array<ArmSample, 2>& arms)
+    : model_((model.validate(), model)),
+      bullet_(model_, {arms[0].position, arms[1].position}, this, pre_tick, post_tick),
+      t0_s_(t0_s),
+      gravity_(0, -model_.plane_gravity_mps2()) {
+  for (int i = 0; i < 2; ++i) {
+    ArmSetpoint& s = current_.command.arms[static_cast<std::size_t>(i)];
+    s.position = arms[static_cast<std::size_t>(i)].position;
+    s.velocity = arms[static_cast<std::size_t>(i)].velocity;
+    bullet_.place_arm(i, s.position, s.velocity);
+  }
+  current_.t0_s = t0_s;
+  previous_ = current_;
+  set_puck(puck);
+}
+
+double PhysicsWorld::Impl::time_s() const { return t0_s_ + static_cast<double>(steps_) * model_.step_s; }
+
+void PhysicsWorld::Impl::set_puck(const PuckState& puck) {
+  btRigidBody& body = bullet_.puck();
+  btTransform transform = body.getWorldTransform();
+  transform.setOrigin(to_bt(puck.position));
+  body.setWorldTransform(transform);
+  body.setInterpolationWorldTransform(transform);
+  // Half a step behind: symplectic Euler then lands on the exact parabola.
+  body.setLinearVelocity(to_bt(puck.velocity - gravity_ * (model_.step_s / 2)));
+  body.setAngularVelocity({0, 0, puck.spin_radps});
+}
+
+PuckState PhysicsWorld::Impl::puck() const {
+  const btRigidBody& body = bullet_.puck();
+  return {to_2d(body.getWorldTransform().getOrigin()),
+          to_2d(body.getLinearVelocity()) + gravity_ * (model_.step_s / 2),
+          body.getAngularVelocity().z()};
+}
+
+ArmSample PhysicsWorld::Impl::arm(int i) const {
+  if (model_.mode == PhysicsMode::kIdeal)
+    return {current_.position(i, time_s()), current_.velocity(i, time_s())};
+  return {bullet_.arm_mu(i), bullet_.arm_mu_dot(i)};
+}
+
+void PhysicsWorld::Impl::drive_arms() {
+  const double t = time_s(), dt = model_.step_s;
+  for (int i = 0; i < 2; ++i) {
+    if (model_.mode == PhysicsMode::kIdeal) {
+      // Kinematic arms: Bullet derives their velocity from the pose change, so the
+      // pose and the exact rate are imposed here, in the pre-tick callback.
+      bullet_.place_arm(i, current_.position(i, t), current_.velocity(i, t));
+      continue;
+    }
+    const double target_mean_rate = (current_.position(i, t + dt) - current_.position(i, t)) / dt;
+    const double error = current_.position(i, t) - bullet_.arm_mu(i);
+    const double limit = model_.motor.speed_limit_radps;
+    const double rate = std::clamp(target_mean_rate + model_.motor.servo_gain_per_s * error, -limit, limit);
+    // The hinge's motor turns the arm counter-clockwise for a positive target.
+    bullet_.hinge(i)->enableAngularMotor(true, sign_of(i) * rate, model_.motor.torque_limit_Nm * dt);
+  }
+}
+
+void PhysicsWorld::Impl::before_step() {
+  // Bullet's saveKinematicState has just overwritten the kinematic arms' velocities.
+  if (model_.mode == PhysicsMode::kIdeal) drive_arms();
+}
+
+void PhysicsWorld::Impl::scan_contacts() {
+  for (auto& c : contacts_) c = ArmContact{};
+  btDispatcher& dispatcher = *bullet_.world().getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    int arm = bullet_.arm_index(manifold->getBody0());
+    if (arm < 0) arm = bullet_.arm_index(manifold->getBody1());
+    if (arm < 0) continue;
+    ArmContact& contact = contacts_[static_cast<std::size_t>(arm)];
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      const double d = point.getDistance();
+      contact.min_distance_m = std::min(contact.min_distance_m, d);
+      // m_appliedImpulse is stale on points the solver skipped: require penetration too.
+      if (d < 0 && point.getAppliedImpulse() > 0) contact.pushing = true;
+      if (d < kReleaseGap_m) contact.near = true;
+    }
+  }
+}
+
+void PhysicsWorld::Impl::step(const ArmCommand& command, double command_t0_s,
+                              std::vector<PhysicsImpact>& impacts) {
+  if (!lost_reason_.empty()) return;
+  previous_ = current_;
+  current_ = {command_t0_s, command};
+  start_.t_s = time_s();
+  start_.puck = puck();
+  start_.puck_internal_velocity = to_2d(bullet_.puck().getLinearVelocity());
+  for (int i = 0; i < 2; ++i) start_.arms[static_cast<std::size_t>(i)] = arm(i);
+  if (model_.mode == PhysicsMode::kFull) drive_arms();
+  bullet_.step(model_.step_s);
+  ++steps_;
+  for (int i = 0; i < 2; ++i) {
+    const ArmContact& contact = contacts_[static_cast<std::size_t>(i)];
+    bool& touching = touching_[static_cast<std::size_t>(i)];
+    if (contact.pushing && !touching) touching = handle_impact(i, contact, impacts);
+    else touching = touching ? (contact.pushing || contact.near) : false;
+  }
+  check_lost();
+}
+
+PhysicsWorld::PhysicsWorld(const PhysicsModel& model, double t0_s, const PuckState& puck,
+                           const std::array<ArmSample, 2>& arms)
+    : impl_(std::make_unique<Impl>(model, t0_s, puck, arms)) {}
+PhysicsWorld::~PhysicsWorld() = default;
+void PhysicsWorld::step(const ArmCommand& command, double command_t0_s,
+                        std::vector<PhysicsImpact>& impacts) {
+  impl_->step(command, command_t0_s, impacts);
+}
+double PhysicsWorld::time_s() const { return impl_->time_s(); }
+PuckState PhysicsWorld::puck() const { return impl_->puck(); }
+ArmSample PhysicsWorld::arm(int i) const { return impl_->arm(i); }
+const PhysicsModel& PhysicsWorld::model() const { return impl_->model_; }
+const std::string& PhysicsWorld::lost_reason() const { return impl_->lost_reason_; }
+
+}  // namespace wiper::physics

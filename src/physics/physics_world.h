@@ -1,0 +1,78 @@
+#pragma once
+// The Bullet world of the Wiper machine (physics_model.h), behind a Bullet-free
+// interface. One step() is one fixed Bullet step; the arms follow an
+// ArmCommand's quadratic (full mode: through a velocity servo with torque and
+// speed limits; ideal mode: exactly, as infinite masses). Impacts are found by
+// scanning Bullet's contact manifolds after each step (one event per physical
+// impact: a rising edge per arm), their instant refined inside the step by the
+// exact flight of the puck, and, in ImpactTiming::kCorrected, the trajectory
+// re-flown from that instant. Free flight uses Bullet's symplectic Euler with
+// the puck's velocity kept half a step ahead, which makes positions exact.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/control_types.h"
+#include "core/plant.h"
+#include "physics/physics_model.h"
+
+namespace wiper::physics {
+
+struct PuckState {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre, table plane [m]
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
+  double spin_radps = 0;                                // about the table normal, CCW
+};
+
+// Ground truth of one impact: the Plant's record plus the puck's states just
+// before and after it, at the refined instant.
+struct PhysicsImpact {
+  TrueImpact truth;
+  PuckState before, after;
+  Eigen::Vector2d contact_point = Eigen::Vector2d::Zero();
+};
+
+class PhysicsWorld {
+ public:
+  // Validates the model (ParameterError); the arms start at `arms` (position
+  // and rate: start them at the command's rate, or the servo saturates).
+  PhysicsWorld(const PhysicsModel& model, double t0_s, const PuckState& puck,
+               const std::array<ArmSample, 2>& arms);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // One step of model().step_s, each arm following command's quadratic from
+  // command_t0_s; appends the impacts of the step. Does nothing once lost.
+  void step(const ArmCommand& command, double command_t0_s, std::vector<PhysicsImpact>& impacts);
+
+  double time_s() const;
+  PuckState puck() const;
+  ArmSample arm(int i) const;
+  const PhysicsModel& model() const;
+  // Empty while the puck is in the wedge; otherwise how it was lost.
+  const std::string& lost_reason() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// A world of the same bodies with Bullet's defaults and nothing of ours (no
+// servo logic, no contact scan, no correction): the benchmark's reference.
+class BareBulletWorld {
+ public:
+  explicit BareBulletWorld(const PhysicsModel& model);
+  ~BareBulletWorld();
+  void step();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wiper::physics

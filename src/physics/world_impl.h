@@ -1,0 +1,74 @@
+#pragma once
+// INTERNAL to src/physics: PhysicsWorld's state (Bullet types via BulletWorld).
+
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "physics/bullet_world.h"
+#include "physics/physics_world.h"
+
+namespace wiper::physics {
+
+// The quadratic an arm follows from t0 (the command in force).
+struct CommandSegment {
+  double t0_s = 0;
+  ArmCommand command;
+  double position(int arm, double t_s) const;
+  double velocity(int arm, double t_s) const;
+};
+
+// What the contact scan found for one arm at the end of a step.
+struct ArmContact {
+  bool pushing = false;  // a penetrating point carried an impulse in this step
+  bool near = false;     // some point lies within kReleaseGap_m
+  double min_distance_m = std::numeric_limits<double>::infinity();
+};
+
+// The world at the start of the step being taken.
+struct StepStart {
+  double t_s = 0;
+  PuckState puck;
+  Eigen::Vector2d puck_internal_velocity = Eigen::Vector2d::Zero();
+  std::array<ArmSample, 2> arms{};
+};
+
+// A contact is released (and the next one counts as a new impact) only once
+// every point is this far apart: no double count from chatter.
+inline constexpr double kReleaseGap_m = 1e-5;
+// Approach speeds below this are resting contact, not impacts.
+inline constexpr double kMinImpactSpeed_mps = 1e-3;
+
+struct PhysicsWorld::Impl {
+  Impl(const PhysicsModel& model, double t0_s, const PuckState& puck,
+       const std::array<ArmSample, 2>& arms);
+
+  PhysicsModel model_;
+  BulletWorld bullet_;
+  double t0_s_;
+  long steps_ = 0;
+  Eigen::Vector2d gravity_;
+  CommandSegment current_, previous_;
+  StepStart start_;
+  std::array<ArmContact, 2> contacts_{};
+  std::array<bool, 2> touching_{false, false};
+  std::string lost_reason_;
+
+  double time_s() const;
+  PuckState puck() const;
+  ArmSample arm(int i) const;
+  void set_puck(const PuckState& puck);
+  void drive_arms();
+  void before_step();
+  void scan_contacts();
+  void step(const ArmCommand& command, double command_t0_s, std::vector<PhysicsImpact>& impacts);
+  // Returns false when the contact is resting rather than an impact.
+  bool handle_impact(int arm, const ArmContact& contact, std::vector<PhysicsImpact>& impacts);
+  // The arm during the previous step (the one the impact lies in).
+  ArmSample arm_at(int arm, double t_s) const;
+  ArmPose pose_at(int arm, double t_s) const;
+  void check_lost();
+};
+
+}  // namespace wiper::physics
