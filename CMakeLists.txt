@@ -27,6 +27,7 @@ add_subdirectory(src/sensors)
 add_subdirectory(src/physics)
 add_subdirectory(src/controllers)
 add_subdirectory(src/run)
+add_subdirectory(src/scenario)
 add_subdirectory(src/cli)
 
 if(WIPER_BUILD_TESTS)

@@ -46,3 +46,4 @@ endforeach()
 
 add_subdirectory(cli)
 add_subdirectory(physics)
+add_subdirectory(scenario)

@@ -88,8 +88,9 @@ void write_figure_7_1_variant(const std::string& name, const run::Figure71Result
                "m/s^2 (scaled)", "(7.8)");
   add_quantity(report, name + ": gamma_dyn", result.gamma_dyn_mps2, "m/s^2 (scaled)", "(4.21)");
   for (const auto& segment : result.segments) {
-    std::string pattern;
-    for (double f : segment.pattern_s) pattern += (pattern.empty() ? "" : "/") + format_number(std::round(f * 1e4) / 1e4);
+    std::string pattern;  // append(): g++ 12 warns falsely (-Wrestrict) on operator+ here
+    for (double f : segment.pattern_s)
+      pattern.append(pattern.empty() ? "" : "/").append(format_number(std::round(f * 1e4) / 1e4));
     add_quantity(report, name + ": RMS flight error, impacts " + std::to_string(segment.first_impact) +
                              "-" + std::to_string(segment.last_impact) + " (" + pattern + " s)",
                  segment.steady_rms_error_s, "s", "Fig. 7.1");

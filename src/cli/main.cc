@@ -8,6 +8,7 @@
 
 #include "cli/analytic_command.h"
 #include "cli/control_command.h"
+#include "cli/validate_command.h"
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
 #include "core/version.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   register_analytic_command(app, action);
   register_control_command(app, action);
+  register_validate_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,7 +31,8 @@ std::vector<ParameterSpec> wiper_common_parameter_specs() {
        "start-up fit needs the first 5)"},
       {"sync_tolerance_s", "s", d.sync_tolerance_s, 1e-3, 0.2,
        "half-width of the window around each predicted impact (7.4): detections "
-       "outside it are rejected"},
+       "outside it are rejected; it must exceed the model's prediction error (on the map, "
+       "about 0.1 s when the estimated e is 0.02 off)"},
       {"max_coasted", "", static_cast<double>(d.max_coasted), 0.0, 10.0,
        "missed detections in a row bridged by the observer before it starts up again "
        "(integer)"},

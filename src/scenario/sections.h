@@ -1,0 +1,37 @@
+#pragma once
+// The loader's readers, one per section of the scenario file (internal).
+// Each takes the top-level reader, reads its section strictly (reader.h) and
+// returns the typed part of the Scenario; later sections may depend on
+// earlier ones (the plant decides which keys apply, the controller whether a
+// reference is needed).
+
+#include "controllers/registry.h"
+#include "scenario/reader.h"
+#include "scenario/scenario.h"
+
+namespace wiper::scenario {
+
+PlantSpec read_plant(const MapReader& root);                                  // read_plant.cc
+MotorSpec read_motors(const MapReader& root, const PlantSpec& plant);         // read_plant.cc
+sensors::ImpactSensorModel read_sensor(const MapReader& root, std::uint64_t seed);  // read_plant.cc
+
+// `info` is set to the built-in's registration (nullptr for a plugin).
+ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
+                                const controllers::ControllerRegistry& registry,
+                                const controllers::ControllerInfo*& info);  // read_controller.cc
+controllers::ReferenceSchedule read_reference(const MapReader& root, const PlantSpec& plant,
+                                              const controllers::ControllerInfo* info);  // read_reference.cc
+
+InitialCondition read_initial(const MapReader& root, const PlantSpec& plant);  // read_run.cc
+StopCondition read_stop(const MapReader& root);                                 // read_run.cc
+OutputSpec read_output(const MapReader& root, const std::string& name);        // read_run.cc
+
+// The names used in files.
+const std::vector<std::string>& plant_kind_names();  // wiper, square-wedge, ball
+PlantKind plant_kind_from(const std::string& name);
+const std::vector<std::string>& backend_names();     // physics, exact-planar, exact, map
+Backend backend_from(const std::string& name);
+const std::vector<std::string>& output_item_names();
+OutputItem output_item_from(const std::string& name);
+
+}  // namespace wiper::scenario

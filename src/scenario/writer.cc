@@ -1,0 +1,188 @@
+#include "scenario/writer.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/parameter_error.h"
+#include "core/units.h"
+
+namespace wiper::scenario {
+
+std::string degrees_text(double radians) {
+  // rad_to_deg(x) may be an ulp away from the degrees x came from; search the
+  // neighbours for those that map back exactly, and keep the shortest text.
+  const double centre = rad_to_deg(radians);
+  std::string best = format_number(centre);
+  bool found = deg_to_rad(centre) == radians;
+  double up = centre, down = centre;
+  for (int step = 0; step < 16; ++step) {
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+    for (double candidate : {up, down}) {
+      if (deg_to_rad(candidate) != radians) continue;
+      const std::string text = format_number(candidate);
+      if (!found || text.size() < best.size()) best = text;
+      found = true;
+    }
+  }
+  return best;
+}
+
+namespace {
+
+using YAML::Key;
+using YAML::Value;
+
+std::string number(double value) { return format_number(value); }
+
+void write_numbers(YAML::Emitter& out, const std::vector<double>& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double value : values) out << number(value);
+  out << YAML::EndSeq;
+}
+
+void write_plant(YAML::Emitter& out, const PlantSpec& plant) {
+  const bool wiper = plant.kind == PlantKind::kWiper, ball = plant.kind == PlantKind::kBall;
+  out << Key << "plant" << Value << YAML::BeginMap;
+  out << Key << "kind" << Value << to_string(plant.kind);
+  out << Key << "backend" << Value << to_string(plant.backend);
+  if (wiper) out << Key << "theta_deg" << Value << degrees_text(plant.theta_rad);
+  if (!ball) out << Key << "incline_deg" << Value << degrees_text(plant.incline_rad);
+  out << Key << "gravity_mps2" << Value << number(plant.gravity_mps2);
+  out << Key << "restitution" << Value << number(plant.restitution);
+  if (!ball) out << Key << "friction" << Value << number(plant.friction);
+  if (wiper) {
+    out << Key << "pivot_separation_m" << Value << number(plant.pivot_separation_m);
+    out << Key << "arm_length_m" << Value << number(plant.arm_length_m);
+  }
+  if (!ball) {
+    out << Key << "puck_radius_m" << Value << number(plant.puck_radius_m);
+    out << Key << "puck_mass_kg" << Value << number(plant.puck_mass_kg);
+  }
+  if (wiper) {
+    out << Key << "arm_min_deg" << Value << degrees_text(plant.arm_min);
+    out << Key << "arm_max_deg" << Value << degrees_text(plant.arm_max);
+  } else {
+    out << Key << "arm_min_m" << Value << number(plant.arm_min);
+    out << Key << "arm_max_m" << Value << number(plant.arm_max);
+  }
+  out << YAML::EndMap;
+}
+
+void write_motors_and_sensor(YAML::Emitter& out, const Scenario& scenario) {
+  if (scenario.plant.kind == PlantKind::kWiper) {
+    const MotorSpec& motors = scenario.motors;
+    out << Key << "motors" << Value << YAML::BeginMap;
+    out << Key << "servo_gain_per_s" << Value << number(motors.servo_gain_per_s);
+    out << Key << "torque_limit_nm" << Value << number(motors.torque_limit_nm);
+    out << Key << "speed_limit_radps" << Value << number(motors.speed_limit_radps);
+    out << Key << "rotor_inertia_kgm2" << Value << number(motors.rotor_inertia_kgm2);
+    out << YAML::EndMap;
+  }
+  const sensors::ImpactSensorModel& sensor = scenario.sensor;
+  out << Key << "sensor" << Value << YAML::BeginMap;
+  out << Key << "latency_s" << Value << number(sensor.latency_s);
+  out << Key << "jitter_s" << Value << number(sensor.jitter_s);
+  out << Key << "miss_probability" << Value << number(sensor.miss_probability);
+  out << Key << "false_rate_hz" << Value << number(sensor.false_rate_hz);
+  out << Key << "late_probability" << Value << number(sensor.late_probability);
+  out << Key << "late_delay_s" << Value << number(sensor.late_delay_s);
+  out << YAML::EndMap;
+}
+
+void write_controller(YAML::Emitter& out, const Scenario& scenario) {
+  const ControllerSetup& controller = scenario.controller;
+  out << Key << "controller" << Value << YAML::BeginMap;
+  if (controller.plugin_path.empty())
+    out << Key << "name" << Value << controller.name;
+  else
+    out << Key << "plugin" << Value << YAML::DoubleQuoted << controller.plugin_path;
+  out << Key << "parameters" << Value << YAML::BeginMap;
+  for (const auto& [name, text] : controller.parameters) out << Key << name << Value << text;
+  out << YAML::EndMap;
+  out << Key << "tick_s" << Value << number(controller.tick_s);
+  out << Key << "restitution_estimate" << Value << number(controller.restitution_estimate);
+  out << Key << "g_estimate_mps2" << Value << number(controller.g_estimate_mps2);
+  if (scenario.plant.kind == PlantKind::kWiper)
+    out << Key << "theta_estimate_deg" << Value << degrees_text(controller.theta_estimate_rad);
+  out << YAML::EndMap;
+}
+
+void write_reference(YAML::Emitter& out, const Scenario& scenario) {
+  if (scenario.reference.empty()) return;
+  const bool wiper = scenario.plant.kind == PlantKind::kWiper;
+  out << Key << "reference" << Value << YAML::BeginMap << Key << "segments" << Value << YAML::BeginSeq;
+  for (const controllers::ReferenceSegment& segment : scenario.reference.segments()) {
+    out << YAML::BeginMap;
+    out << Key << "from_impact" << Value << segment.from_impact;
+    if (wiper)
+      out << Key << "position_ref_deg" << Value << degrees_text(segment.position_ref);
+    else
+      out << Key << "position_ref_m" << Value << number(segment.position_ref);
+    out << Key << "velocity_ref_mps" << Value << number(segment.velocity_ref);
+    out << Key << "flight_times_s" << Value;
+    write_numbers(out, segment.flight_times_s);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void write_initial_and_stop(YAML::Emitter& out, const Scenario& scenario) {
+  const InitialCondition& initial = scenario.initial;
+  const bool ball = scenario.plant.kind == PlantKind::kBall;
+  out << Key << "initial" << Value << YAML::BeginMap;
+  if (initial.kind == InitialKind::kThrow) {
+    out << Key << "throw" << Value << YAML::BeginMap;
+    if (ball) {
+      out << Key << "position_m" << Value << number(initial.position_m.at(0));
+      out << Key << "velocity_mps" << Value << number(initial.velocity_mps.at(0));
+    } else {
+      out << Key << "position_m" << Value;
+      write_numbers(out, initial.position_m);
+      out << Key << "velocity_mps" << Value;
+      write_numbers(out, initial.velocity_mps);
+    }
+  } else {
+    out << Key << "orbit" << Value << YAML::BeginMap << Key << "n" << Value << initial.n;
+    if (!ball) out << Key << "m" << Value << initial.m;
+    out << Key << "perturbation" << Value << number(initial.perturbation);
+  }
+  out << YAML::EndMap << YAML::EndMap;
+  out << Key << "stop" << Value << YAML::BeginMap;
+  if (scenario.stop.duration_s) out << Key << "duration_s" << Value << number(*scenario.stop.duration_s);
+  if (scenario.stop.impacts) out << Key << "impacts" << Value << *scenario.stop.impacts;
+  out << YAML::EndMap;
+}
+
+void write_output(YAML::Emitter& out, const OutputSpec& output) {
+  out << Key << "output" << Value << YAML::BeginMap;
+  out << Key << "directory" << Value << YAML::DoubleQuoted << output.directory;
+  out << Key << "write" << Value << YAML::Flow << YAML::BeginSeq;
+  for (OutputItem item : output.write) out << to_string(item);
+  out << YAML::EndSeq;
+  out << Key << "frame_rate_hz" << Value << number(output.frame_rate_hz);
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string to_yaml(const Scenario& scenario) {
+  YAML::Emitter out;
+  out << YAML::Comment("The resolved scenario: includes, --set overrides and defaults applied.");
+  out << YAML::Newline << YAML::BeginMap;
+  out << Key << "name" << Value << YAML::DoubleQuoted << scenario.name;
+  out << Key << "description" << Value << YAML::DoubleQuoted << scenario.description;
+  out << Key << "seed" << Value << scenario.seed;
+  write_plant(out, scenario.plant);
+  write_motors_and_sensor(out, scenario);
+  write_controller(out, scenario);
+  write_reference(out, scenario);
+  write_initial_and_stop(out, scenario);
+  write_output(out, scenario.output);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace wiper::scenario

@@ -1,0 +1,102 @@
+#include "sensors/accelerometer_sensor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/parameter_error.h"
+
+namespace wiper::sensors {
+
+void AccelerometerSensorModel::validate() const {
+  const double inf = std::numeric_limits<double>::infinity();
+  require_in_range("accelerometer.threshold_radps2", threshold_radps2, 0.0, inf, Bound::kOpen,
+                   Bound::kOpen, "rad/s^2");
+  require_in_range("accelerometer.high_pass_time_constant_s", high_pass_time_constant_s, 0.0, inf,
+                   Bound::kOpen, Bound::kOpen, "s");
+  require_in_range("accelerometer.refractory_s", refractory_s, 0.0, inf, Bound::kClosed, Bound::kOpen, "s");
+  require_in_range("accelerometer.latency_s", latency_s, 0.0, inf, Bound::kClosed, Bound::kOpen, "s");
+  require_in_range("accelerometer.jitter_s", jitter_s, 0.0, inf, Bound::kClosed, Bound::kOpen, "s");
+  require_in_range("accelerometer.miss_probability", miss_probability, 0.0, 1.0, Bound::kClosed,
+                   Bound::kClosed);
+  require_in_range("accelerometer.false_rate_hz", false_rate_hz, 0.0, inf, Bound::kClosed,
+                   Bound::kOpen, "Hz");
+}
+
+AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count)
+    : model_(model), arm_count_(arm_count), random_(model.seed),
+      next_false_s_(std::numeric_limits<double>::infinity()) {
+  model_.validate();
+  if (arm_count < 1 || arm_count > kMaxArms)
+    throw ParameterError("accelerometer.arm_count", format_number(arm_count), "1 or 2");
+  schedule_next_false(0.0);
+}
+
+double AccelerometerSensor::uniform() {
+  // 53 random bits, as ImpactSensor: the same double for the same seed everywhere.
+  return static_cast<double>(random_() >> 11) * 0x1.0p-53;
+}
+
+void AccelerometerSensor::schedule_next_false(double after_s) {
+  if (model_.false_rate_hz <= 0.0) return;
+  next_false_s_ = after_s - std::log(1.0 - uniform()) / model_.false_rate_hz;
+}
+
+void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps) {
+  ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
+  const bool differentiable = f.has_rate && t_s > f.rate_t_s;
+  const double dt = t_s - f.rate_t_s, previous = f.rate;
+  f.has_rate = true;
+  f.rate_t_s = t_s;
+  f.rate = rate_radps;
+  if (differentiable) sample_acceleration(t_s, arm, (rate_radps - previous) / dt);
+}
+
+void AccelerometerSensor::sample_acceleration(double t_s, int arm, double acceleration_radps2) {
+  ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
+  if (!f.has_acceleration) {
+    // Start the low-pass on the first value: a filter started at zero would
+    // see the commanded acceleration as a step and fire at once.
+    f.has_acceleration = true;
+    f.low_pass = acceleration_radps2;
+    f.acceleration_t_s = t_s;
+    return;
+  }
+  // First-order high-pass y = a - low_pass(a): an impact is a one-step spike,
+  // the sinusoid's acceleration changes by A omega^3 dt per step.
+  const double high_pass = acceleration_radps2 - f.low_pass;
+  const double dt = std::max(0.0, t_s - f.acceleration_t_s);
+  f.low_pass += dt / (model_.high_pass_time_constant_s + dt) * high_pass;
+  f.acceleration_t_s = t_s;
+  f.peak = std::max(f.peak, std::abs(high_pass));
+  if (std::abs(high_pass) >= model_.threshold_radps2 && t_s >= f.refractory_until_s) {
+    // The refractory period starts at every crossing, reported or missed: the
+    // servo's recovery from a missed impact must not report it late.
+    f.refractory_until_s = t_s + model_.refractory_s;
+    ++crossings_;
+    detect(t_s, arm);
+  }
+}
+
+void AccelerometerSensor::detect(double t_s, int arm) {
+  const double miss = uniform(), jitter = uniform();
+  if (miss < model_.miss_probability) return;
+  const double at = t_s + model_.latency_s + model_.jitter_s * jitter;
+  pending_.push_back({at, {at, arm}});
+}
+
+void AccelerometerSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
+  while (next_false_s_ <= t_s) {
+    const int arm = std::min(arm_count_ - 1, static_cast<int>(uniform() * arm_count_));
+    pending_.push_back({next_false_s_, {next_false_s_, arm}});
+    schedule_next_false(next_false_s_);
+  }
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const Pending& a, const Pending& b) { return a.available_s < b.available_s; });
+  std::size_t taken = 0;
+  while (taken < pending_.size() && pending_[taken].available_s <= t_s)
+    ready.push_back(pending_[taken++].event);
+  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(taken));
+}
+
+}  // namespace wiper::sensors

@@ -1,0 +1,83 @@
+#pragma once
+// An accelerometer-like impact sensor: it detects an impact from the arm's own
+// angular acceleration, which exists because the arm has finite mass (a puck's
+// impulse J at distance r changes the arm's rate by r J / I within one step,
+// while the servo can only accelerate it by its torque limit over I). It is fed
+// the arm's rate once per physics step (or an acceleration), high-passes the
+// acceleration (the sinusoid's own A omega^2 must not count) and reports an
+// impact when |high-pass| crosses a threshold, then ignores that arm for a
+// refractory period (the servo's recovery and contact chatter follow an
+// impact). Like ImpactSensorModel: latency, uniform jitter, missed and
+// spurious (Poisson) detections, every draw from the model's seed.
+//
+//   inputs   sample_rate(t, arm, rate) per arm per physics step
+//   outputs  collect(t, ready): ImpactEvents time-stamped at the detecting
+//            sample plus latency and jitter, in time order
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/control_types.h"
+
+namespace wiper::sensors {
+
+struct AccelerometerSensorModel {
+  // |high-passed angular acceleration| that counts as an impact. The default
+  // sits above the servo's own authority on the default arm (5 N m peak over
+  // about 0.12 kg m^2, plus in-plane gravity: under 50 rad/s^2) and below the
+  // spike of a 0.5 m/s impact at the orbit's distance.
+  double threshold_radps2 = 60.0;
+  double high_pass_time_constant_s = 0.01;  // removes the commanded motion's acceleration
+  double refractory_s = 0.1;                // per arm, from each crossing (reported or not)
+  double latency_s = 0;                     // every detection is this late
+  double jitter_s = 0;                      // plus a uniform draw in [0, jitter]
+  double miss_probability = 0;              // a crossing goes unreported
+  double false_rate_hz = 0;                 // spurious detections (Poisson), on a random arm
+  std::uint64_t seed = 1;
+  void validate() const;  // threshold > 0, times >= 0, probability in [0, 1] (ParameterError)
+};
+
+class AccelerometerSensor {
+ public:
+  AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count);
+  // The arm's intrinsic rate at t_s (strictly after its previous sample); the
+  // acceleration is the difference quotient with the previous sample.
+  void sample_rate(double t_s, int arm, double rate_radps);
+  // The arm's measured angular acceleration at t_s.
+  void sample_acceleration(double t_s, int arm, double acceleration_radps2);
+  // Appends, in time order, the detections available by t_s (spurious included).
+  void collect(double t_s, std::vector<ImpactEvent>& ready);
+
+  // Diagnostics: threshold crossings so far (reported or missed), and the
+  // largest |high-pass| of each arm so far (to measure the threshold's margin).
+  int crossings() const { return crossings_; }
+  double peak_high_pass(int arm) const { return arms_[static_cast<std::size_t>(arm)].peak; }
+
+ private:
+  struct ArmFilter {
+    bool has_rate = false, has_acceleration = false;
+    double rate_t_s = 0, rate = 0;
+    double acceleration_t_s = 0;
+    double low_pass = 0;  // the slow part of the acceleration
+    double refractory_until_s = -1e300;
+    double peak = 0;
+  };
+  struct Pending {
+    double available_s;
+    ImpactEvent event;
+  };
+  AccelerometerSensorModel model_;
+  int arm_count_;
+  std::array<ArmFilter, kMaxArms> arms_{};
+  std::mt19937_64 random_;
+  std::vector<Pending> pending_;
+  double next_false_s_;
+  int crossings_ = 0;
+  double uniform();
+  void schedule_next_false(double after_s);
+  void detect(double t_s, int arm);
+};
+
+}  // namespace wiper::sensors

@@ -1,0 +1,3 @@
+include: bases/good_ball.yaml
+plant:
+  backend: exact-planar

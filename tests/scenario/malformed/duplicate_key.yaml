@@ -1,0 +1,4 @@
+include: bases/good_wiper.yaml
+plant:
+  restitution: 0.6
+  restitution: 0.5

@@ -1,0 +1,1 @@
+include: bases/cycle_b.yaml

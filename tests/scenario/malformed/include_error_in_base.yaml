@@ -1,0 +1,2 @@
+include: bases/bad_restitution.yaml
+seed: 3

@@ -1,0 +1,1 @@
+include: [bases/good_wiper.yaml]

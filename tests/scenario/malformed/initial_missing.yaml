@@ -1,0 +1,3 @@
+plant: {kind: wiper, backend: map}
+controller: {name: sinusoidal}
+stop: {impacts: 10}

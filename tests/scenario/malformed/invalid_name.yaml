@@ -1,0 +1,2 @@
+include: bases/good_wiper.yaml
+name: my run

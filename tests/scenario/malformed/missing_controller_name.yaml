@@ -1,0 +1,4 @@
+include: bases/good_wiper.yaml
+controller:
+  name: ~
+  parameters: ~

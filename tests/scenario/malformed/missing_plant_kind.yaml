@@ -1,0 +1,5 @@
+plant:
+  backend: map
+  theta_deg: 40
+controller:
+  name: sinusoidal

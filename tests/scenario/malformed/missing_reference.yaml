@@ -1,0 +1,2 @@
+include: bases/good_ball.yaml
+reference: ~

@@ -1,0 +1,3 @@
+include: bases/good_ball.yaml
+controller:
+  name: deadbeat_integral

@@ -1,0 +1,2 @@
+include: bases/good_wiper.yaml
+sensor: ideal

@@ -1,0 +1,5 @@
+plant:
+  kind: wiper
+  backend: [map
+controller:
+  name: sinusoidal

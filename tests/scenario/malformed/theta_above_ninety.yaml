@@ -1,0 +1,3 @@
+include: bases/good_wiper.yaml
+plant:
+  theta_deg: 95

@@ -1,0 +1,4 @@
+include: bases/good_wiper.yaml
+initial:
+  throw:
+    position_m: [0.6, 0.3]

@@ -1,0 +1,1 @@
+This is a note, not a scenario.

@@ -1,0 +1,3 @@
+include: bases/good_wiper.yaml
+plant:
+  restitutoin: 0.6
