@@ -5,6 +5,8 @@
 // (Proposition 3).
 #include <gtest/gtest.h>
 
+#include "../analytic/wedge_test_models.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,13 +28,8 @@ namespace {
 
 constexpr double kOmega = 1.1 * kPi, kHalfPeriod = kPi / kOmega;
 
-analytic::WedgeModel chapter7_model() {
-  analytic::WedgeModel model;
-  model.theta_rad = deg_to_rad(40.0);
-  model.restitution = 0.7;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+// Chapter 7's experiment: theta = 40 deg, e = 0.7, the table tilted 15 deg.
+analytic::WedgeModel chapter7_model() { return analytic::test::wiper_wedge(40.0, 0.7); }
 
 struct MirrorRun {
   ClosedLoopResult result;

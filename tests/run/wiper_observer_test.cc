@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../analytic/wedge_test_models.h"
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -28,13 +30,8 @@ struct Truth {
   std::vector<WiperImpactInput> inputs;  // what the observer is told
 };
 
-analytic::WedgeModel chapter7_model() {
-  analytic::WedgeModel model;
-  model.theta_rad = deg_to_rad(40.0);
-  model.restitution = 0.7;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+// Chapter 7's experiment: theta = 40 deg, e = 0.7, the table tilted 15 deg.
+analytic::WedgeModel chapter7_model() { return analytic::test::wiper_wedge(40.0, 0.7); }
 
 PlantConstants constants_of(const analytic::WedgeModel& model) {
   PlantConstants c;
