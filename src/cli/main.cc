@@ -8,6 +8,7 @@
 
 #include "cli/analytic_command.h"
 #include "cli/control_command.h"
+#include "cli/run_command.h"
 #include "cli/validate_command.h"
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   register_analytic_command(app, action);
   register_control_command(app, action);
   register_validate_command(app, action);
+  register_run_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

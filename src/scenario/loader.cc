@@ -34,7 +34,7 @@ std::string read_name(const MapReader& root, std::string fallback) {
 // The backends that run today (the analytic plants of analytic/plants.h).
 bool backend_available(PlantKind kind, Backend backend) {
   switch (kind) {
-    case PlantKind::kWiper: return backend == Backend::kMap;
+    case PlantKind::kWiper: return backend == Backend::kMap || backend == Backend::kPhysics;
     case PlantKind::kSquareWedge: return backend == Backend::kExact;
     case PlantKind::kBall: return backend == Backend::kExact || backend == Backend::kMap;
   }
@@ -108,7 +108,7 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
     throw ScenarioError(backend ? backend->where : tree.where, "plant.backend",
                         std::string(to_string(plant.backend)) + " is not available yet for the " +
                             to_string(plant.kind) + " plant",
-                        "a backend that runs now: map (wiper), exact (square-wedge), exact or map (ball)");
+                        "a backend that runs now: map or physics (wiper), exact (square-wedge), exact or map (ball)");
   }
   const auto& write = scenario.output.write;
   if (std::find(write.begin(), write.end(), OutputItem::kVideo) != write.end()) {

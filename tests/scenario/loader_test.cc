@@ -121,20 +121,21 @@ TEST(ScenarioLoader, RoundTripKeepsOddAnglesAndOverriddenValuesBitForBit) {
   EXPECT_EQ(degrees_text(deg_to_rad(15.0)), "15");
 }
 
-TEST(ScenarioLoader, PhysicsIsValidButNotRunnableYet) {
+TEST(ScenarioLoader, PhysicsRunsForWiperOnly) {
   const Scenario physics = load("valid/wiper_physics.yaml");
   EXPECT_EQ(physics.plant.backend, Backend::kPhysics);
   EXPECT_EQ(physics.motors.servo_gain_per_s, 150.0);
   EXPECT_EQ(physics.motors.speed_limit_radps, 20.0);  // physics_model.h's default
   EXPECT_EQ(physics.plant.arm_length_m, 0.8);
   EXPECT_EQ(physics.controller.theta_estimate_rad, deg_to_rad(41.0));
-  EXPECT_EQ(refusal("valid/wiper_physics.yaml", {{}, true}),
-            (kDir / "valid/wiper_physics.yaml").string() +
-                ":5:12: plant.backend: physics is not available yet for the wiper plant; expected a "
-                "backend that runs now: map (wiper), exact (square-wedge), exact or map (ball)");
-  EXPECT_EQ(refusal("valid/wiper_period_one.yaml", {{}, true}), "accepted");
-  const std::string video = refusal("valid/wiper_period_one.yaml", {{"output.write=[video]"}, true});
+  // Runnable but for its video output, which needs the renderer.
+  const std::string video = refusal("valid/wiper_physics.yaml", {{}, true});
   EXPECT_NE(video.find("output.write: video is not available yet"), std::string::npos) << video;
+  EXPECT_EQ(refusal("valid/wiper_physics.yaml", {{"output.write=[impacts, summary]"}, true}), "accepted");
+  EXPECT_EQ(refusal("valid/wiper_period_one.yaml", {{}, true}), "accepted");
+  const std::string ball = refusal("valid/ball_deadbeat.yaml", {{"plant.backend=physics"}, true});
+  EXPECT_NE(ball.find("plant.backend: 'physics' does not apply to the ball plant"), std::string::npos)
+      << ball;
 }
 
 TEST(ScenarioLoader, PluginPathsAreResolvedAndLoadedOnlyWhenRunnabilityIsChecked) {

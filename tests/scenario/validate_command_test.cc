@@ -56,7 +56,7 @@ TEST(ValidateCommand, SetAndRunnableApplyToEveryFile) {
   EXPECT_EQ(validate({file}).exit_code, 0);
   const Outcome runnable = validate({"--runnable", file});
   EXPECT_EQ(runnable.exit_code, 2);
-  EXPECT_NE(runnable.out.find("physics is not available yet"), std::string::npos) << runnable.out;
+  EXPECT_NE(runnable.out.find("video is not available yet"), std::string::npos) << runnable.out;
   EXPECT_EQ(validate({"--runnable", "--set", "plant.backend=map", "--set", "output.write=[impacts]", file})
                 .exit_code,
             0);

@@ -1,0 +1,142 @@
+#include "cli/plant_builder.h"
+
+#include <cmath>
+
+#include "analytic/ball_orbits.h"
+#include "analytic/plants.h"
+#include "analytic/wedge_orbits.h"
+#include "core/parameter_error.h"
+#include "core/units.h"
+#include "physics/physics_plant.h"
+
+namespace wiper::cli {
+
+namespace {
+
+using scenario::Backend;
+using scenario::InitialKind;
+using scenario::Scenario;
+
+// A controller parameter the orbit start needs (the sinusoid's amplitude and
+// frequency define the orbit), as a number.
+double controller_number(const Scenario& s, const std::string& name) {
+  const auto found = s.controller.parameters.find(name);
+  if (found == s.controller.parameters.end())
+    throw ParameterError("initial.orbit", "needs controller.parameters." + name,
+                         "a controller with a numeric " + name, "the orbit's fixed point depends on it");
+  try {
+    return std::stod(found->second);
+  } catch (const std::exception&) {
+    throw ParameterError("controller.parameters." + name, found->second, "a number",
+                         "the orbit's fixed point depends on it");
+  }
+}
+
+std::vector<double> pair_of(const std::vector<double>& values, const std::string& key) {
+  if (values.size() != 2) throw ParameterError(key, std::to_string(values.size()) + " numbers", "2 numbers (x, y)");
+  return values;
+}
+
+std::unique_ptr<Plant> wiper_map(const Scenario& s) {
+  if (s.initial.kind != InitialKind::kOrbit)
+    throw ParameterError("initial", "throw", "orbit",
+                         "the rotational map starts from an impact state; throw the puck on exact-planar or physics");
+  const analytic::WedgeModel model = scenario::wedge_model(s.plant);
+  const analytic::SinusoidalOrbit orbit = analytic::sinusoidal_orbit(
+      model, analytic::Actuation::kRotational, {s.initial.n, s.initial.m},
+      deg_to_rad(controller_number(s, "amplitude_deg")), controller_number(s, "omega_radps"));
+  analytic::WiperMapPlantConfig config;
+  config.model = model;
+  config.arm_min_rad = s.plant.arm_min;
+  config.arm_max_rad = s.plant.arm_max;
+  config.arm_length_m = s.plant.arm_length_m;
+  config.start = analytic::orbit_state_right(orbit);
+  const double scale = 1.0 + s.initial.perturbation;
+  config.start.Vn *= scale;
+  config.start.R *= scale;
+  return std::make_unique<analytic::WiperMapPlant>(config);
+}
+
+std::unique_ptr<Plant> ball(const Scenario& s) {
+  analytic::BallPlantConfig config;
+  config.model = scenario::ball_model(s.plant);
+  config.dynamics = s.plant.backend == Backend::kMap ? analytic::BallDynamicsKind::kMap
+                                                     : analytic::BallDynamicsKind::kExact;
+  config.paddle_min_m = s.plant.arm_min;
+  config.paddle_max_m = s.plant.arm_max;
+  if (s.initial.kind == InitialKind::kOrbit) {
+    const analytic::BallOrbit orbit = analytic::period_n_orbit(
+        config.model, controller_number(s, "amplitude_m"), controller_number(s, "omega_radps"), s.initial.n);
+    config.t0_s = orbit.fixed_point.t_s;
+    config.ball_height_m = config.paddle_position_m = orbit.fixed_point.s_m;
+    config.ball_velocity_mps = orbit.fixed_point.v_mps * (1.0 + s.initial.perturbation);
+  } else {
+    config.ball_height_m = s.initial.position_m.at(0);
+    config.ball_velocity_mps = s.initial.velocity_mps.at(0);
+  }
+  return std::make_unique<analytic::BallPlant>(config);
+}
+
+// The square wedge's axes are the edges' inward normals, from the vertex.
+std::unique_ptr<Plant> square_wedge(const Scenario& s) {
+  if (s.initial.kind != InitialKind::kThrow)
+    throw ParameterError("initial", "orbit", "throw", "the square wedge starts from a throw");
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  const double c = std::sqrt(0.5);
+  analytic::SquareWedgePlantConfig config;
+  config.g_mps2 = s.plant.g_mps2;
+  config.restitution = s.plant.restitution;
+  config.edge_min_m = s.plant.arm_min;
+  config.edge_max_m = s.plant.arm_max;
+  config.height_m[0] = -c * p[0] + c * p[1];  // right edge: n = (-cos 45, sin 45)
+  config.height_m[1] = c * p[0] + c * p[1];   // left edge:  n = (cos 45, sin 45)
+  config.velocity_mps[0] = -c * v[0] + c * v[1];
+  config.velocity_mps[1] = c * v[0] + c * v[1];
+  return std::make_unique<analytic::SquareWedgePlant>(config);
+}
+
+std::unique_ptr<Plant> wiper_physics(const Scenario& s) {
+  if (s.initial.kind != InitialKind::kThrow)
+    throw ParameterError("initial", "orbit", "throw", "the physics plant starts from a throw");
+  physics::PhysicsPlantConfig config;
+  physics::PhysicsModel& model = config.model;
+  model.theta_rad = s.plant.theta_rad;
+  model.pivot_separation_m = s.plant.pivot_separation_m;
+  model.table.incline_rad = s.plant.incline_rad;
+  model.table.g_mps2 = s.plant.gravity_mps2;
+  model.puck.radius_m = s.plant.puck_radius_m;
+  model.puck.mass_kg = s.plant.puck_mass_kg;
+  model.arm.length_m = s.plant.arm_length_m;
+  model.contact.restitution = s.plant.restitution;
+  model.contact.friction = s.plant.friction;
+  model.motor.servo_gain_per_s = s.motors.servo_gain_per_s;
+  model.motor.torque_limit_Nm = s.motors.torque_limit_nm;
+  model.motor.speed_limit_radps = s.motors.speed_limit_radps;
+  model.motor.rotor_inertia_kgm2 = s.motors.rotor_inertia_kgm2;
+  model.step_s = s.controller.tick_s;
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.puck.position = {p[0], p[1]};
+  config.puck.velocity = {v[0], v[1]};
+  config.arm_min_rad = s.plant.arm_min;
+  config.arm_max_rad = s.plant.arm_max;
+  return std::make_unique<physics::PhysicsPlant>(config);
+}
+
+}  // namespace
+
+std::unique_ptr<Plant> build_plant(const Scenario& s) {
+  switch (s.plant.kind) {
+    case PlantKind::kBall: return ball(s);
+    case PlantKind::kSquareWedge: return square_wedge(s);
+    case PlantKind::kWiper:
+      if (s.plant.backend == Backend::kPhysics) return wiper_physics(s);
+      if (s.plant.backend == Backend::kMap) return wiper_map(s);
+      break;
+  }
+  throw ParameterError("plant.backend", to_string(s.plant.backend),
+                       "a backend that runs for this plant (see docs/scenarios.md)");
+}
+
+}  // namespace wiper::cli

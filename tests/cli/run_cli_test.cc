@@ -1,0 +1,116 @@
+// `wiper run` end to end on the bundled scenarios: their expected outcomes,
+// byte-identical repeats, a lost puck's exit code and kept records.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_wiper.h"
+
+namespace wiper::test {
+namespace {
+
+using nlohmann::json;
+
+std::string bundled(const std::string& name) {
+  return std::string(WIPER_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+struct Impact {
+  double t_s, position_m;
+};
+
+// The true impacts of a run directory's impacts.csv.
+std::vector<Impact> true_impacts(const std::filesystem::path& dir) {
+  std::istringstream csv(read_text(dir / "impacts.csv"));
+  std::string line;
+  std::getline(csv, line);  // header
+  std::vector<Impact> impacts;
+  while (std::getline(csv, line)) {
+    if (line.rfind("true,", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    impacts.push_back({std::stod(cells[2]), std::stod(cells[4])});
+  }
+  return impacts;
+}
+
+json run_bundled(const std::string& name, const std::filesystem::path& dir) {
+  const CommandResult result = run_wiper("run " + bundled(name) + " --json --out " + dir.string());
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  return json::parse(result.out);
+}
+
+TEST(WiperRun, Chapter7ClosedLoopTracksThePeriodOneStretch) {
+  const auto dir = fresh_directory("run-ch7");
+  const json summary = run_bundled("wiper_chapter7_closed_loop", dir);
+  EXPECT_EQ(summary["outcome"], "completed");
+  const auto impacts = true_impacts(dir);
+  ASSERT_EQ(impacts.size(), 130u);
+  for (size_t k = 20; k < 47; ++k)  // closed loop, period-one reference
+    EXPECT_NEAR(impacts[k].t_s - impacts[k - 1].t_s, M_PI / (1.1 * M_PI), 1e-3) << "impact " << k + 1;
+  for (const char* file : {"scenario.yaml", "summary.json", "flights.png", "flights.svg"})
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperRun, OpenLoopPeriodOneSettlesOnPiOverOmega) {
+  const auto dir = fresh_directory("run-open");
+  const json summary = run_bundled("wiper_period_one_open_loop", dir);
+  EXPECT_EQ(summary["outcome"], "completed");
+  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), M_PI / 4.0734, 1e-5);
+  EXPECT_LT(summary["steady_flight_std_s"].get<double>(), 1e-5);
+  // (6.57): impacts 0.70 m from the vertex.
+  EXPECT_NEAR(true_impacts(dir).back().position_m, 0.70, 0.005);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperRun, DeadbeatReachesTheReferenceAtTheThirdImpact) {
+  const auto dir = fresh_directory("run-deadbeat");
+  run_bundled("ball_deadbeat_figure_4_3", dir);
+  const auto impacts = true_impacts(dir);
+  ASSERT_EQ(impacts.size(), 15u);
+  for (size_t k = 2; k < 6; ++k) EXPECT_NEAR(impacts[k].position_m, 0.0, 1e-9) << "impact " << k + 1;
+  for (size_t k = 6; k < 15; ++k) EXPECT_NEAR(impacts[k].position_m, 0.2, 1e-9) << "impact " << k + 1;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperRun, SameScenarioSameBytes) {
+  const auto first = fresh_directory("run-a"), second = fresh_directory("run-b");
+  run_bundled("wiper_chapter7_closed_loop", first);
+  run_bundled("wiper_chapter7_closed_loop", second);
+  for (const char* file : {"impacts.csv", "summary.json", "scenario.yaml"})
+    EXPECT_EQ(read_text(first / file), read_text(second / file)) << file;
+  std::filesystem::remove_all(first);
+  std::filesystem::remove_all(second);
+}
+
+TEST(WiperRun, ALostPuckEndsWithExitCodeThreeAndKeepsTheRecord) {
+  const auto dir = fresh_directory("run-lost");
+  // With 0.9 m arms the orbit's impacts, 0.97 m out, fly over their ends.
+  const CommandResult result = run_wiper("run " + bundled("wiper_chapter7_closed_loop") +
+                                         " --set plant.arm_length_m=0.9 --out " + dir.string());
+  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
+  const json summary = json::parse(read_text(dir / "summary.json"));
+  EXPECT_EQ(summary["outcome"], "lost");
+  EXPECT_NE(summary["reason"].get<std::string>().find("over the end"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "impacts.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "scenario.yaml"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperRun, AMalformedScenarioRunsNothing) {
+  const auto dir = fresh_directory("run-bad");
+  const std::string bad = std::string(WIPER_SOURCE_DIR) + "/tests/scenario/malformed/negative_mass.yaml";
+  const CommandResult result = run_wiper("run " + bad + " --out " + dir.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("negative_mass.yaml:3:17: plant.puck_mass_kg"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+}  // namespace
+}  // namespace wiper::test
