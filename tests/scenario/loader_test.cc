@@ -152,9 +152,6 @@ TEST(ScenarioLoader, PluginPathsAreResolvedAndLoadedOnlyWhenRunnabilityIsChecked
 }
 
 TEST(ScenarioLoader, ControllerCreationRefusalsComeAtLoadAtTheParameter) {
-  controllers::ControllerRegistry registry;
-  controllers::register_builtin_controllers(registry);
-  if (!registry.find("wiper_feedback")) GTEST_SKIP() << "wiper_feedback is not registered";
   const std::string message = refusal(
       "valid/wiper_mirror_figure_7_1.yaml",
       {{"controller.name=wiper_feedback", "controller.parameters={pattern_feedforward: 0.5}"}, false});
