@@ -21,6 +21,7 @@ std::string bundled(const std::string& name) {
 
 struct Impact {
   double t_s, position_m;
+  int arm;
 };
 
 // The true impacts of a run directory's impacts.csv.
@@ -34,7 +35,7 @@ std::vector<Impact> true_impacts(const std::filesystem::path& dir) {
     std::vector<std::string> cells;
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    impacts.push_back({std::stod(cells[2]), std::stod(cells[4])});
+    impacts.push_back({std::stod(cells[2]), std::stod(cells[4]), std::stoi(cells[3])});
   }
   return impacts;
 }
@@ -76,6 +77,42 @@ TEST(WiperRun, DeadbeatReachesTheReferenceAtTheThirdImpact) {
   ASSERT_EQ(impacts.size(), 15u);
   for (size_t k = 2; k < 6; ++k) EXPECT_NEAR(impacts[k].position_m, 0.0, 1e-9) << "impact " << k + 1;
   for (size_t k = 6; k < 15; ++k) EXPECT_NEAR(impacts[k].position_m, 0.2, 1e-9) << "impact " << k + 1;
+  std::filesystem::remove_all(dir);
+}
+
+// Fig. 4.4: with e believed 0.7 and truly 0.5, gamma_stat brings the velocity
+// to the reference (flights of 2 v / g = 1 s) and leaves a static position
+// error (measured -0.2407 m; (4.18), linear in Delta e, predicts -0.173 m).
+TEST(WiperRun, GammaStatRejectsAWrongRestitutionInVelocityNotInPosition) {
+  const auto dir = fresh_directory("run-fig44");
+  const json summary = run_bundled("ball_deadbeat_figure_4_4", dir);
+  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), 1.0, 1e-6);
+  const auto impacts = true_impacts(dir);
+  EXPECT_NEAR(impacts.back().position_m, -0.2407, 1e-3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(WiperRun, BlindMirrorLawSettlesOnTheReferenceEnergy) {
+  const auto dir = fresh_directory("run-mirror");
+  const json summary = run_bundled("ball_blind_mirror", dir);
+  EXPECT_EQ(summary["outcome"], "completed");
+  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), 1.0, 1e-6);
+  std::filesystem::remove_all(dir);
+}
+
+// Section 7.2: two phase-locked balls, the left edge 0.7 pi / 2 pi of the
+// period behind the right one.
+TEST(WiperRun, SquareWedgeEdgesArePhaseLocked) {
+  const auto dir = fresh_directory("run-square");
+  run_bundled("square_wedge_phase_locked", dir);
+  const auto impacts = true_impacts(dir);
+  ASSERT_EQ(impacts.size(), 400u);
+  const Impact& right = impacts[396];
+  const Impact& left = impacts[397];
+  ASSERT_EQ(right.arm, 0);
+  ASSERT_EQ(left.arm, 1);
+  EXPECT_NEAR(left.t_s - right.t_s, 0.35 * 0.9, 1e-9);
+  EXPECT_NEAR(impacts[398].t_s - right.t_s, 0.9, 1e-9);
   std::filesystem::remove_all(dir);
 }
 
