@@ -24,22 +24,11 @@ void AccelerometerSensorModel::validate() const {
 }
 
 AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count)
-    : model_(model), arm_count_(arm_count), random_(model.seed),
-      next_false_s_(std::numeric_limits<double>::infinity()) {
+    : model_(model), random_(model.seed),
+      false_detections_(model.false_rate_hz, arm_count, random_) {
   model_.validate();
   if (arm_count < 1 || arm_count > kMaxArms)
     throw ParameterError("accelerometer.arm_count", format_number(arm_count), "1 or 2");
-  schedule_next_false(0.0);
-}
-
-double AccelerometerSensor::uniform() {
-  // 53 random bits, as ImpactSensor: the same double for the same seed everywhere.
-  return static_cast<double>(random_() >> 11) * 0x1.0p-53;
-}
-
-void AccelerometerSensor::schedule_next_false(double after_s) {
-  if (model_.false_rate_hz <= 0.0) return;
-  next_false_s_ = after_s - std::log(1.0 - uniform()) / model_.false_rate_hz;
 }
 
 void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps) {
@@ -79,24 +68,15 @@ void AccelerometerSensor::sample_acceleration(double t_s, int arm, double accele
 }
 
 void AccelerometerSensor::detect(double t_s, int arm) {
-  const double miss = uniform(), jitter = uniform();
+  const double miss = random_.uniform(), jitter = random_.uniform();
   if (miss < model_.miss_probability) return;
   const double at = t_s + model_.latency_s + model_.jitter_s * jitter;
-  pending_.push_back({at, {at, arm}});
+  queue_.push({at, arm});
 }
 
 void AccelerometerSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
-  while (next_false_s_ <= t_s) {
-    const int arm = std::min(arm_count_ - 1, static_cast<int>(uniform() * arm_count_));
-    pending_.push_back({next_false_s_, {next_false_s_, arm}});
-    schedule_next_false(next_false_s_);
-  }
-  std::stable_sort(pending_.begin(), pending_.end(),
-                   [](const Pending& a, const Pending& b) { return a.available_s < b.available_s; });
-  std::size_t taken = 0;
-  while (taken < pending_.size() && pending_[taken].available_s <= t_s)
-    ready.push_back(pending_[taken++].event);
-  pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(taken));
+  false_detections_.emit_until(t_s, random_, queue_);
+  queue_.take_ready(t_s, ready);
 }
 
 }  // namespace wiper::sensors

@@ -16,10 +16,10 @@
 
 #include <array>
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "core/control_types.h"
+#include "sensors/detections.h"
 
 namespace wiper::sensors {
 
@@ -64,19 +64,12 @@ class AccelerometerSensor {
     double refractory_until_s = -1e300;
     double peak = 0;
   };
-  struct Pending {
-    double available_s;
-    ImpactEvent event;
-  };
   AccelerometerSensorModel model_;
-  int arm_count_;
   std::array<ArmFilter, kMaxArms> arms_{};
-  std::mt19937_64 random_;
-  std::vector<Pending> pending_;
-  double next_false_s_;
+  SensorRandom random_;
+  FalseDetections false_detections_;
+  DetectionQueue queue_;
   int crossings_ = 0;
-  double uniform();
-  void schedule_next_false(double after_s);
   void detect(double t_s, int arm);
 };
 

@@ -6,11 +6,11 @@
 // draw comes from the model's seed, so a run is reproducible.
 
 #include <cstdint>
-#include <random>
 #include <vector>
 
 #include "core/control_types.h"
 #include "core/plant.h"
+#include "sensors/detections.h"
 
 namespace wiper::sensors {
 
@@ -35,17 +35,10 @@ class ImpactSensor {
   void collect(double t_s, std::vector<ImpactEvent>& ready);
 
  private:
-  struct Pending {
-    double available_s;
-    ImpactEvent event;
-  };
   ImpactSensorModel model_;
-  int arm_count_;
-  std::mt19937_64 random_;
-  std::vector<Pending> pending_;
-  double next_false_s_;
-  double uniform();
-  void schedule_next_false(double after_s);
+  SensorRandom random_;
+  FalseDetections false_detections_;
+  DetectionQueue queue_;
 };
 
 }  // namespace wiper::sensors
