@@ -15,6 +15,7 @@
 #include "controllers/registry.h"
 #include "physics/arm_step_tap.h"
 #include "physics/physics_plant.h"
+#include "start_on_command.h"
 #include "sensors/accelerometer_sensor.h"
 
 namespace wiper::physics {
@@ -38,13 +39,7 @@ PhysicsPlantConfig full_plant(const PuckState& puck) {
   config.model.arm.length_m = 1.2;  // as open_loop_orbit_test.cc: the orbit's impacts are at 0.92 m
   config.t0_s = 0.72;
   config.puck = puck;
-  const PlantConstants constants = PhysicsPlant(config).nominal_constants();
-  auto controller = sinusoidal();
-  controller->reset(constants, config.t0_s);
-  ArmMeasurement at_start;
-  at_start.t_s = config.t0_s;
-  const ArmCommand first = controller->on_tick(at_start);
-  for (int i = 0; i < 2; ++i) config.arms[i] = {first.arms[i].position, first.arms[i].velocity};
+  test::start_arms_on_first_command(config, *sinusoidal());
   return config;
 }
 

@@ -29,6 +29,7 @@
 
 #include "controllers/registry.h"
 #include "physics/physics_plant.h"
+#include "start_on_command.h"
 #include "run/closed_loop.h"
 
 namespace wiper::physics {
@@ -70,13 +71,7 @@ PhysicsPlantConfig thrown_puck(PhysicsMode mode, FullSettings full) {
   config.model.motor.torque_limit_Nm = full.torque_limit_Nm;
   config.puck = kThrow;
   config.t0_s = kThrowTime_s;
-  const PlantConstants constants = PhysicsPlant(config).nominal_constants();
-  auto controller = sinusoidal();
-  controller->reset(constants, config.t0_s);
-  ArmMeasurement at_start;
-  at_start.t_s = config.t0_s;
-  const ArmCommand first = controller->on_tick(at_start);
-  for (int i = 0; i < 2; ++i) config.arms[i] = {first.arms[i].position, first.arms[i].velocity};
+  test::start_arms_on_first_command(config, *sinusoidal());
   return config;
 }
 
