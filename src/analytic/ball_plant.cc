@@ -76,6 +76,17 @@ ArmMeasurement BallPlant::measure_arms() const {
   return measurement;
 }
 
+PlantSnapshot BallPlant::snapshot() const {
+  PlantSnapshot snapshot;
+  snapshot.t_s = t_;
+  snapshot.arm_count = 1;
+  snapshot.arm_position = {paddle_.position, std::nan("")};
+  const double tau = t_ - origin_.t_s, g = config_.model.g_mps2;
+  snapshot.y_m = origin_.s_m + origin_.v_mps * tau - 0.5 * g * tau * tau;
+  snapshot.vy_mps = origin_.v_mps - g * tau;
+  return snapshot;
+}
+
 PlantStatus BallPlant::advance(double t_end_s, const ArmCommand& command,
                                std::vector<TrueImpact>& impacts) {
   if (!lost_reason_.empty()) return PlantStatus::kLost;

@@ -47,6 +47,7 @@ class BallPlant final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return lost_reason_; }
+  PlantSnapshot snapshot() const override;
   // Ground truth for tests and recorders (never for controllers).
   BallState flight_origin() const { return origin_; }
   bool ball_resting() const { return resting_; }
@@ -79,6 +80,7 @@ class SquareWedgePlant final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override;
+  PlantSnapshot snapshot() const override;
 
  private:
   SquareWedgePlantConfig config_;
@@ -101,6 +103,8 @@ class WiperMapPlant final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return lost_reason_; }
+  // The puck between impacts flies (6.2)-(6.5) from the last impact state.
+  PlantSnapshot snapshot() const override;
   const WedgeMapState& last_impact() const { return state_; }  // ground truth
 
  private:

@@ -69,4 +69,21 @@ std::string SquareWedgePlant::lost_reason() const {
   return {};
 }
 
+// Each axis is an edge's inward normal from the vertex, n_right = (-c, c) and
+// n_left = (c, c) with c = cos 45 deg: the centre is the sum of the two heights
+// along their normals.
+PlantSnapshot SquareWedgePlant::snapshot() const {
+  const double c = std::sqrt(0.5);
+  const PlantSnapshot right = axes_[0]->snapshot(), left = axes_[1]->snapshot();
+  PlantSnapshot snapshot;
+  snapshot.t_s = right.t_s;
+  snapshot.arm_count = 2;
+  snapshot.arm_position = {right.arm_position[0], left.arm_position[0]};
+  snapshot.x_m = c * (left.y_m - right.y_m);
+  snapshot.y_m = c * (left.y_m + right.y_m);
+  snapshot.vx_mps = c * (left.vy_mps - right.vy_mps);
+  snapshot.vy_mps = c * (left.vy_mps + right.vy_mps);
+  return snapshot;
+}
+
 }  // namespace wiper::analytic

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "analytic/motion.h"
+#include "analytic/planar_model.h"
+#include "analytic/planar_projection.h"
 #include "analytic/plants.h"
 #include "analytic/wedge_map.h"
 #include "core/parameter_error.h"
@@ -89,6 +91,29 @@ PlantStatus WiperMapPlant::advance(double t_end_s, const ArmCommand& command,
   }
   t_ = t_end_s;
   return lost_reason_.empty() ? PlantStatus::kRunning : PlantStatus::kLost;
+}
+
+// The map knows the wedge only at rest, with its vertex at the origin (d = 0,
+// a point puck): the puck is placed there and flown to now.
+PlantSnapshot WiperMapPlant::snapshot() const {
+  PlanarModel planar;
+  planar.geometry.theta_rad = config_.model.theta_rad;
+  planar.geometry.pivot_separation_m = 0.0;
+  planar.geometry.edge_length_m = config_.arm_length_m;
+  planar.restitution = config_.model.restitution;
+  planar.g_mps2 = config_.model.g_mps2;
+  const FixedMotion at_rest;
+  const EdgeMotions wedge{&at_rest, &at_rest};
+  const PlanarState now = ballistic(planar, to_planar_state(planar.geometry, wedge, state_), t_);
+  PlantSnapshot snapshot;
+  snapshot.t_s = t_;
+  snapshot.x_m = now.position.x();
+  snapshot.y_m = now.position.y();
+  snapshot.vx_mps = now.velocity.x();
+  snapshot.vy_mps = now.velocity.y();
+  snapshot.arm_count = 2;
+  snapshot.arm_position = {arms_[0].position, arms_[1].position};
+  return snapshot;
 }
 
 }  // namespace wiper::analytic

@@ -11,6 +11,7 @@
 //
 // A plant owns its state; its parameters are fixed at construction.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,19 @@ struct TrueImpact {
   double normal_velocity_after = 0;    // after the impact (> 0) [m/s]
   double arm_position = 0;             // intrinsic arm position at the impact
   double arm_velocity = 0;
+};
+
+// Ground truth of the whole plant at one instant, for recorders and renderers
+// (docs/recording.md; never for controllers). Wedges: the object's centre in
+// the table-plane frame of analytic/planar_model.h; ball: x = 0, y the height
+// on the paddle's axis.
+struct PlantSnapshot {
+  double t_s = 0;
+  double x_m = 0, y_m = 0;
+  double vx_mps = 0, vy_mps = 0;
+  double spin_rad = 0;  // the puck's rotation about the table normal, CCW, unwrapped; 0 for a point
+  int arm_count = 2;
+  std::array<double, kMaxArms> arm_position{};  // intrinsic (core/control_types.h)
 };
 
 enum class PlantStatus {
@@ -47,6 +61,8 @@ class Plant {
   virtual PlantStatus advance(double t_end_s, const ArmCommand& command,
                               std::vector<TrueImpact>& impacts) = 0;
   virtual std::string lost_reason() const = 0;
+  // The true state at time_s(): what a recorder writes, never what a controller sees.
+  virtual PlantSnapshot snapshot() const = 0;
 };
 
 }  // namespace wiper

@@ -33,6 +33,7 @@ class ArmStepTap final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return plant_.lost_reason(); }
+  PlantSnapshot snapshot() const override { return plant_.snapshot(); }
 
   const std::vector<ArmStepSample>& samples() const { return samples_; }
   void clear_samples() { samples_.clear(); }

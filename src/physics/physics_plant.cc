@@ -33,6 +33,20 @@ ArmMeasurement PhysicsPlant::measure_arms() const {
   return measurement;
 }
 
+PlantSnapshot PhysicsPlant::snapshot() const {
+  const PuckState puck = world_.puck();
+  PlantSnapshot snapshot;
+  snapshot.t_s = world_.time_s();
+  snapshot.x_m = puck.position.x();
+  snapshot.y_m = puck.position.y();
+  snapshot.vx_mps = puck.velocity.x();
+  snapshot.vy_mps = puck.velocity.y();
+  snapshot.spin_rad = spin_rad_;
+  snapshot.arm_count = 2;
+  for (int i = 0; i < 2; ++i) snapshot.arm_position[static_cast<std::size_t>(i)] = world_.arm(i).position;
+  return snapshot;
+}
+
 PlantStatus PhysicsPlant::advance(double t_end_s, const ArmCommand& command,
                                   std::vector<TrueImpact>& impacts) {
   const double t0 = world_.time_s(), dt = config_.model.step_s;
@@ -42,8 +56,12 @@ PlantStatus PhysicsPlant::advance(double t_end_s, const ArmCommand& command,
     throw ParameterError("advance.t_end", format_number(t_end_s) + " s",
                          "time_s() plus a whole number of steps of " + format_number(dt) + " s");
   std::vector<PhysicsImpact> fresh;
-  for (long k = 0; k < static_cast<long>(whole) && world_.lost_reason().empty(); ++k)
+  for (long k = 0; k < static_cast<long>(whole) && world_.lost_reason().empty(); ++k) {
+    const double yaw_before = world_.puck_yaw_rad();
     world_.step(command, t0, fresh);
+    // One step turns the puck by far less than pi, so the wrapped difference is the turn.
+    spin_rad_ += std::remainder(world_.puck_yaw_rad() - yaw_before, 2.0 * M_PI);
+  }
   for (const PhysicsImpact& impact : fresh) {
     impacts.push_back(impact.truth);
     records_.push_back(impact);

@@ -34,6 +34,7 @@ class PhysicsPlant final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return world_.lost_reason(); }
+  PlantSnapshot snapshot() const override;
 
   PuckState puck() const { return world_.puck(); }
   const std::vector<PhysicsImpact>& impact_records() const { return records_; }
@@ -42,6 +43,7 @@ class PhysicsPlant final : public Plant {
   PhysicsPlantConfig config_;
   PhysicsWorld world_;
   std::vector<PhysicsImpact> records_;
+  double spin_rad_ = 0;  // the puck's yaw, unwrapped step by step
 };
 
 }  // namespace wiper::physics

@@ -153,6 +153,11 @@ void PhysicsWorld::step(const ArmCommand& command, double command_t0_s,
 }
 double PhysicsWorld::time_s() const { return impl_->time_s(); }
 PuckState PhysicsWorld::puck() const { return impl_->puck(); }
+double PhysicsWorld::puck_yaw_rad() const {
+  // The puck is locked to the table plane: its rotation is about z only.
+  const btQuaternion q = impl_->bullet_.puck().getWorldTransform().getRotation();
+  return 2.0 * std::atan2(q.z(), q.w());
+}
 ArmSample PhysicsWorld::arm(int i) const { return impl_->arm(i); }
 const PhysicsModel& PhysicsWorld::model() const { return impl_->model_; }
 const std::string& PhysicsWorld::lost_reason() const { return impl_->lost_reason_; }

@@ -51,6 +51,8 @@ class PhysicsWorld {
 
   double time_s() const;
   PuckState puck() const;
+  // The puck's rotation about the table normal, wrapped to (-pi, pi].
+  double puck_yaw_rad() const;
   ArmSample arm(int i) const;
   const PhysicsModel& model() const;
   // Empty while the puck is in the wedge; otherwise how it was lost.
