@@ -7,7 +7,7 @@
 
 #include "cli/analysis_report.h"
 #include "cli/exit_codes.h"
-#include "cli/plant_builder.h"
+#include "runner/plant_builder.h"
 #include "controllers/registry.h"
 #include "core/parameter_error.h"
 #include "report/atomic_file.h"
@@ -75,7 +75,7 @@ int run_scenario(const RunRequest& request) {
   options.overrides = request.overrides;
   options.check_runnable = true;
   const scenario::Scenario s = scenario::load_scenario(request.scenario_file, options);
-  std::unique_ptr<Plant> plant = build_plant(s);
+  std::unique_ptr<Plant> plant = runner::build_plant(s);
   controllers::ControllerRegistry registry;
   controllers::register_builtin_controllers(registry);
   std::unique_ptr<controllers::Controller> controller =

@@ -1,4 +1,4 @@
-#include "cli/plant_builder.h"
+#include "runner/plant_builder.h"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@
 #include "core/units.h"
 #include "physics/physics_plant.h"
 
-namespace wiper::cli {
+namespace wiper::runner {
 
 namespace {
 
@@ -139,4 +139,4 @@ std::unique_ptr<Plant> build_plant(const Scenario& s) {
                        "a backend that runs for this plant (see docs/scenarios.md)");
 }
 
-}  // namespace wiper::cli
+}  // namespace wiper::runner

@@ -7,10 +7,10 @@
 #include "core/plant.h"
 #include "scenario/scenario.h"
 
-namespace wiper::cli {
+namespace wiper::runner {
 
 // Throws ParameterError when the initial condition does not suit the backend
 // (e.g. a free throw on the rotational map, which needs a post-impact state).
 std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario);
 
-}  // namespace wiper::cli
+}  // namespace wiper::runner
