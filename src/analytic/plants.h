@@ -12,6 +12,9 @@
 //   SquareWedgePlant   the square wedge with edges sliding along their normals
 //                      (Fig. 5.4): two independent exact balls, one per edge,
 //                      each under g / sqrt(2) (Sections 5.2 and 7.2)
+//   PlanarPlant        Wiper on the exact planar model (5.1)-(5.2): a disc
+//                      between two straight arms at their true (commanded)
+//                      angles, no small-amplitude assumption
 //   WiperMapPlant      Wiper on the rotational map B~ (6.59)-(6.61): the flight
 //                      (6.2)-(6.5) in the fixed wedge, the impact rule on the arm
 //                      at its commanded angle and rate
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "analytic/ball_model.h"
+#include "analytic/planar_model.h"
 #include "analytic/wedge_model.h"
 #include "core/plant.h"
 
@@ -115,6 +119,37 @@ class WiperMapPlant final : public Plant {
   double next_impact_s_;     // the flight (6.5) fixes it at each impact
   std::string lost_reason_;
   void schedule_next_impact();
+};
+
+struct PlanarPlantConfig {
+  PlanarModel model;                  // TRUE geometry, e, g
+  double arm_min_rad = -0.6, arm_max_rad = 0.6;
+  PlanarState start;                  // a free throw (or a post-impact state with last_edge)
+  std::array<ArmSample, 2> arms{};    // the arms' start (position, rate)
+};
+
+class PlanarPlant final : public Plant {
+ public:
+  explicit PlanarPlant(const PlanarPlantConfig& config);  // validates (ParameterError)
+  PlantConstants nominal_constants() const override;
+  double time_s() const override { return t_; }
+  ArmMeasurement measure_arms() const override;
+  PlantStatus advance(double t_end_s, const ArmCommand& command,
+                      std::vector<TrueImpact>& impacts) override;
+  std::string lost_reason() const override { return lost_reason_; }
+  PlantSnapshot snapshot() const override;
+  // Ground truth: the state after the last impact (or the throw), and the
+  // velocity just before that impact.
+  const PlanarState& last_impact() const { return state_; }
+  const Eigen::Vector2d& velocity_before_last_impact() const { return velocity_before_; }
+
+ private:
+  PlanarPlantConfig config_;
+  double t_;
+  ArmSetpoint arms_[2];
+  PlanarState state_;
+  Eigen::Vector2d velocity_before_ = Eigen::Vector2d::Zero();
+  std::string lost_reason_;
 };
 
 }  // namespace wiper::analytic

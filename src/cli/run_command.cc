@@ -7,16 +7,12 @@
 
 #include "cli/analysis_report.h"
 #include "cli/exit_codes.h"
-#include "runner/plant_builder.h"
-#include "controllers/registry.h"
 #include "core/parameter_error.h"
 #include "report/atomic_file.h"
-#include "report/csv_table.h"
-#include "report/gnuplot_figure.h"
-#include "run/closed_loop.h"
+#include "report/progress_bar.h"
+#include "runner/run_directory.h"
+#include "runner/scenario_run.h"
 #include "scenario/loader.h"
-#include "scenario/writer.h"
-#include "sensors/impact_sensor.h"
 
 namespace wiper::cli {
 
@@ -29,91 +25,32 @@ struct RunRequest {
   bool json = false;
 };
 
-std::string impacts_csv(const run::ClosedLoopResult& result) {
-  report::CsvTable table({"source", "k", "t_s", "arm", "contact_position_m", "normal_velocity_before_mps",
-                          "normal_velocity_after_mps", "arm_position", "arm_velocity"});
-  int k = 0;
-  for (const TrueImpact& i : result.true_impacts)
-    table.add_row().add("true").add(++k).add(i.t_s).add(i.arm).add(i.contact_position)
-        .add(i.normal_velocity_before).add(i.normal_velocity_after).add(i.arm_position).add(i.arm_velocity);
-  k = 0;
-  for (const ImpactEvent& e : result.measured_impacts)
-    table.add_row().add("measured").add(++k).add(e.t_s).add(e.arm).add(NAN).add(NAN).add(NAN).add(NAN).add(NAN);
-  return table.to_string();
-}
-
-// Mean and standard deviation of the flight times over the last quarter of the
-// run: the steady state, if there is one.
-std::pair<double, double> steady_flights(const std::vector<TrueImpact>& impacts) {
-  if (impacts.size() < 8) return {NAN, NAN};
-  const size_t first = impacts.size() - impacts.size() / 4;
-  double sum = 0, square = 0;
-  for (size_t i = first; i < impacts.size(); ++i) {
-    const double flight = impacts[i].t_s - impacts[i - 1].t_s;
-    sum += flight;
-    square += flight * flight;
-  }
-  const double n = static_cast<double>(impacts.size() - first);
-  const double mean = sum / n;
-  return {mean, std::sqrt(std::max(0.0, square / n - mean * mean))};
-}
-
-void draw_flights(const std::filesystem::path& dir) {
-  report::GnuplotFigure figure;
-  figure.title = "Flight times between successive true impacts";
-  figure.x_label = "impact k";
-  figure.y_label = "flight time [s]";
-  // The flight is the difference of successive true impact times.
-  figure.plot_command =
-      "prev = NaN\nplot 'impacts.csv' skip 1 using 2:(strcol(1) eq 'true' ? (d = $3 - prev, prev = $3, d) : 1/0) "
-      "with points pt 2 lc rgb 'black' title 'true flights'";
-  report::render_figure(figure, dir, "flights");
-}
-
 int run_scenario(const RunRequest& request) {
   scenario::LoadOptions options;
   options.overrides = request.overrides;
   options.check_runnable = true;
   const scenario::Scenario s = scenario::load_scenario(request.scenario_file, options);
-  std::unique_ptr<Plant> plant = runner::build_plant(s);
-  controllers::ControllerRegistry registry;
-  controllers::register_builtin_controllers(registry);
-  std::unique_ptr<controllers::Controller> controller =
-      registry.create(scenario::controller_spec(s), s.plant.kind);
   const std::filesystem::path dir = !request.out_dir.empty() ? request.out_dir
                                     : !s.output.directory.empty() ? std::filesystem::path(s.output.directory)
                                                                   : std::filesystem::path("out") / s.name;
+  // The directory is made before the run: an unwritable one is refused before
+  // any time is spent.
   report::ensure_directory(dir);
-  report::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(s));
-
-  sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
-  run::ClosedLoopOptions loop;
-  loop.tick_s = s.controller.tick_s;
-  loop.duration_s = s.stop.duration_s.value_or(1e9);
-  loop.max_impacts = static_cast<int>(s.stop.impacts.value_or(1000000000LL));
-  const run::ClosedLoopResult result =
-      run::run_closed_loop(*plant, *controller, sensor, scenario::controller_constants(s), loop);
-
-  report::write_file_atomically(dir / "impacts.csv", impacts_csv(result));
-  const auto [flight_mean, flight_std] = steady_flights(result.true_impacts);
-  Json summary{{"scenario", s.name},
-               {"outcome", run::to_string(result.outcome)},
-               {"reason", result.reason},
-               {"true_impacts", result.true_impacts.size()},
-               {"measured_impacts", result.measured_impacts.size()},
-               {"end_time_s", result.end_time_s},
-               {"clamped_commands", result.clamped_commands},
-               {"steady_flight_mean_s", flight_mean},
-               {"steady_flight_std_s", flight_std}};
-  report::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-  if (result.true_impacts.size() >= 2) draw_flights(dir);
-  std::cout << (request.json ? summary.dump(2) + "\n"
-                             : "run " + s.name + ": " + run::to_string(result.outcome) +
-                                   (result.reason.empty() ? "" : " (" + result.reason + ")") + ", " +
-                                   std::to_string(result.true_impacts.size()) + " impacts; wrote " +
-                                   dir.string() + "\n");
-  if (result.outcome == run::RunOutcome::kLost) return kExitPuckLost;
-  if (result.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
+  report::ProgressBar bar("run " + s.name);
+  runner::ScenarioRunOptions run_options;
+  run_options.progress = [&bar](double fraction) { bar.update(fraction); };
+  const runner::ScenarioRun run = runner::run_scenario(s, run_options);
+  bar.finish();
+  runner::write_run_directory(run, dir);
+  const Json summary = runner::summary_json(run);
+  std::string line = "run ";
+  line.append(s.name).append(": ").append(run.verdict);
+  if (!run.result.reason.empty()) line.append(" (").append(run.result.reason).append(")");
+  line.append(", ").append(std::to_string(run.result.true_impacts.size())).append(" impacts; wrote ")
+      .append(dir.string()).append("\n");
+  std::cout << (request.json ? summary.dump(2) + "\n" : line);
+  if (run.result.outcome == run::RunOutcome::kLost) return kExitPuckLost;
+  if (run.result.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
   return kExitOk;
 }
 

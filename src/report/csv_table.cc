@@ -7,10 +7,11 @@
 
 namespace wiper::report {
 
-CsvTable::CsvTable(std::vector<std::string> header) : header_(std::move(header)) {}
+CsvTable::CsvTable(std::vector<std::string> header, std::string missing)
+    : header_(std::move(header)), missing_(std::move(missing)) {}
 
 CsvTable::Row& CsvTable::Row::add(double value) {
-  cells_.push_back(std::isnan(value) ? std::string() : format_number(value));
+  cells_.push_back(std::isnan(value) ? missing_ : format_number(value));
   return *this;
 }
 
@@ -30,7 +31,7 @@ CsvTable::Row& CsvTable::Row::add(int value) {
   return *this;
 }
 
-CsvTable::Row& CsvTable::add_row() { return rows_.emplace_back(); }
+CsvTable::Row& CsvTable::add_row() { return rows_.emplace_back(Row(missing_)); }
 
 std::string CsvTable::to_string() const {
   auto join = [](const std::vector<std::string>& cells) {

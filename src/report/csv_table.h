@@ -9,8 +9,9 @@ namespace wiper::report {
 
 class CsvTable {
  public:
-  explicit CsvTable(std::vector<std::string> header);
-  // Cells are numbers or text; a NaN is written as an empty cell.
+  // `missing` is the text of a NaN cell (empty by default).
+  explicit CsvTable(std::vector<std::string> header, std::string missing = "");
+  // Cells are numbers or text; a NaN is written as the table's missing text.
   class Row {
    public:
     Row& add(double value);
@@ -20,6 +21,8 @@ class CsvTable {
 
    private:
     friend class CsvTable;
+    explicit Row(std::string missing) : missing_(std::move(missing)) {}
+    std::string missing_;
     std::vector<std::string> cells_;
   };
   Row& add_row();
@@ -28,6 +31,7 @@ class CsvTable {
 
  private:
   std::vector<std::string> header_;
+  std::string missing_;
   std::vector<Row> rows_;
 };
 

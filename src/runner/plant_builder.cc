@@ -1,5 +1,7 @@
 #include "runner/plant_builder.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "analytic/ball_orbits.h"
@@ -96,7 +98,37 @@ std::unique_ptr<Plant> square_wedge(const Scenario& s) {
   return std::make_unique<analytic::SquareWedgePlant>(config);
 }
 
-std::unique_ptr<Plant> wiper_physics(const Scenario& s) {
+// The arms' start: at rest at 0, or on the controller's first command.
+std::array<ArmSample, 2> arms_start(const Scenario& s, double t0_s, controllers::Controller* controller) {
+  std::array<ArmSample, 2> arms{};
+  if (!controller) return arms;
+  controller->reset(scenario::controller_constants(s), t0_s);
+  ArmMeasurement at_start;
+  at_start.t_s = t0_s;
+  const ArmCommand first = controller->on_tick(at_start);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double position = std::clamp(first.arms[i].position, s.plant.arm_min, s.plant.arm_max);
+    arms[i] = {position, position == first.arms[i].position ? first.arms[i].velocity : 0.0};
+  }
+  return arms;
+}
+
+std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* controller) {
+  if (s.initial.kind != InitialKind::kThrow)
+    throw ParameterError("initial", "orbit", "throw", "the exact planar model starts from a throw");
+  analytic::PlanarPlantConfig config;
+  config.model = scenario::planar_model(s.plant);
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.start.position = {p[0], p[1]};
+  config.start.velocity = {v[0], v[1]};
+  config.arm_min_rad = s.plant.arm_min;
+  config.arm_max_rad = s.plant.arm_max;
+  config.arms = arms_start(s, 0.0, controller);
+  return std::make_unique<analytic::PlanarPlant>(config);
+}
+
+std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller* controller) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the physics plant starts from a throw");
   physics::PhysicsPlantConfig config;
@@ -107,6 +139,9 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s) {
   model.table.g_mps2 = s.plant.gravity_mps2;
   model.puck.radius_m = s.plant.puck_radius_m;
   model.puck.mass_kg = s.plant.puck_mass_kg;
+  model.puck.thickness_m = s.plant.puck_thickness_m;
+  model.arm.mass_kg = s.plant.arm_mass_kg;
+  model.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
   model.arm.length_m = s.plant.arm_length_m;
   model.contact.restitution = s.plant.restitution;
   model.contact.friction = s.plant.friction;
@@ -121,17 +156,19 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s) {
   config.puck.velocity = {v[0], v[1]};
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
+  config.arms = arms_start(s, config.t0_s, controller);
   return std::make_unique<physics::PhysicsPlant>(config);
 }
 
 }  // namespace
 
-std::unique_ptr<Plant> build_plant(const Scenario& s) {
+std::unique_ptr<Plant> build_plant(const Scenario& s, controllers::Controller* first_command_from) {
   switch (s.plant.kind) {
     case PlantKind::kBall: return ball(s);
     case PlantKind::kSquareWedge: return square_wedge(s);
     case PlantKind::kWiper:
-      if (s.plant.backend == Backend::kPhysics) return wiper_physics(s);
+      if (s.plant.backend == Backend::kPhysics) return wiper_physics(s, first_command_from);
+      if (s.plant.backend == Backend::kExactPlanar) return wiper_planar(s, first_command_from);
       if (s.plant.backend == Backend::kMap) return wiper_map(s);
       break;
   }

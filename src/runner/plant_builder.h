@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "controllers/controller.h"
 #include "core/plant.h"
 #include "scenario/scenario.h"
 
@@ -11,6 +12,11 @@ namespace wiper::runner {
 
 // Throws ParameterError when the initial condition does not suit the backend
 // (e.g. a free throw on the rotational map, which needs a post-impact state).
-std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario);
+// With a controller, the arms of the physics and exact-planar plants start
+// where its first command puts them, at its rate (else a real servo spends its
+// first second catching up, docs/physics.md); the controller is reset for that
+// and must be reset again before the run (run_closed_loop does).
+std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario,
+                                   controllers::Controller* first_command_from = nullptr);
 
 }  // namespace wiper::runner

@@ -10,6 +10,7 @@
 //           analytic plant driven by the same commands), the physics plant's
 //           full impact records, and the summary figures
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -29,7 +30,7 @@ struct ScenarioRunOptions {
 };
 
 // The puck's full state at one true impact, where the plant knows it (physics
-// and exact-planar backends): the input of compare's one-step predictions.
+// backend): the input of compare's one-step predictions.
 struct ImpactStates {
   double t_s = 0;
   int arm = 0;
@@ -43,13 +44,17 @@ struct ImpactStates {
 struct SteadyState {
   int impacts = 0;                                   // impacts in the window
   double flight_mean_s = NAN, flight_std_s = NAN;    // all flights
+  // Per edge (right, left): the flights that START at an impact on that edge
+  // (a period-two orbit alternates two flights).
+  double flight_after_mean_s[2] = {NAN, NAN}, flight_after_std_s[2] = {NAN, NAN};
   // Per edge (right, left): mean and spread of the contact position and of the
   // impact phase omega t mod 2 pi (NAN without a sinusoidal omega).
   double position_mean_m[2] = {NAN, NAN}, position_std_m[2] = {NAN, NAN};
   double phase_mean_rad[2] = {NAN, NAN}, phase_std_rad[2] = {NAN, NAN};
   // The analytic prediction for the same figures, where the scenario names an
   // orbit (a sinusoidal controller's n, m): NAN otherwise.
-  double predicted_flight_s = NAN;
+  double predicted_flight_s = NAN;                   // the mean of the two below
+  double predicted_flight_after_s[2] = {NAN, NAN};
   double predicted_position_m[2] = {NAN, NAN};
   double predicted_phase_rad[2] = {NAN, NAN};
 };
@@ -60,10 +65,11 @@ struct ScenarioRun {
   std::vector<PlantSnapshot> frames;          // empty unless record_frames
   std::string ghost_kind = "none";            // "map", "exact-planar" or "none"
   std::vector<std::optional<PlantSnapshot>> ghost;  // one per frame; empty once the shadow is lost
-  std::vector<ImpactStates> impact_states;    // physics / exact-planar only
+  std::vector<ImpactStates> impact_states;    // the physics backend only
   SteadyState steady;
-  // Classification for sweeps: "stabilised" when the steady window's flight
-  // spread is below 1e-3 of its mean, "lost", "fault", otherwise "completed".
+  // Classification for sweeps: "stabilised" when each edge's flights in the
+  // steady window spread by less than 1e-3 of their mean, "lost", "fault",
+  // otherwise "completed".
   std::string verdict;
 };
 

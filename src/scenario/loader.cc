@@ -34,7 +34,7 @@ std::string read_name(const MapReader& root, std::string fallback) {
 // The backends that run today (the analytic plants of analytic/plants.h).
 bool backend_available(PlantKind kind, Backend backend) {
   switch (kind) {
-    case PlantKind::kWiper: return backend == Backend::kMap || backend == Backend::kPhysics;
+    case PlantKind::kWiper: return true;  // map, exact-planar and physics
     case PlantKind::kSquareWedge: return backend == Backend::kExact;
     case PlantKind::kBall: return backend == Backend::kExact || backend == Backend::kMap;
   }
@@ -108,14 +108,14 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
     throw ScenarioError(backend ? backend->where : tree.where, "plant.backend",
                         std::string(to_string(plant.backend)) + " is not available yet for the " +
                             to_string(plant.kind) + " plant",
-                        "a backend that runs now: map or physics (wiper), exact (square-wedge), exact or map (ball)");
+                        "a backend that runs now: map, exact-planar or physics (wiper), exact (square-wedge), exact or map (ball)");
   }
   const auto& write = scenario.output.write;
   if (std::find(write.begin(), write.end(), OutputItem::kVideo) != write.end()) {
     const Node* node = find_path(tree, {"output", "write"});
     throw ScenarioError(node ? node->where : tree.where, "output.write",
                         "video is not available yet (it needs the physics backend's renderer)",
-                        "outputs among: impacts, detections, arms, summary, figures");
+                        "outputs among: impacts, detections, trajectory, summary, figures");
   }
   if (scenario.controller.plugin_path.empty()) return;
   try {  // loading is the only way to know that a plugin works and takes its parameters

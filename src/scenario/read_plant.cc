@@ -17,7 +17,8 @@ const std::vector<std::string> kPlantKeys = {
     "kind",          "backend",      "theta_deg",          "incline_deg",
     "gravity_mps2",  "restitution",  "friction",           "pivot_separation_m",
     "arm_length_m",  "puck_radius_m", "puck_mass_kg",      "arm_min_deg",
-    "arm_max_deg",   "arm_min_m",    "arm_max_m"};
+    "arm_max_deg",   "arm_min_m",    "arm_max_m",          "physics_mode",
+    "arm_mass_kg",   "puck_thickness_m"};
 
 // The keys that mean nothing for a plant kind.
 std::vector<std::string> foreign_keys(PlantKind kind) {
@@ -27,7 +28,8 @@ std::vector<std::string> foreign_keys(PlantKind kind) {
       return {"theta_deg", "pivot_separation_m", "arm_length_m", "arm_min_deg", "arm_max_deg"};
     case PlantKind::kBall:
       return {"theta_deg", "incline_deg", "friction", "pivot_separation_m", "arm_length_m",
-              "puck_radius_m", "puck_mass_kg", "arm_min_deg", "arm_max_deg"};
+              "puck_radius_m", "puck_mass_kg", "arm_min_deg", "arm_max_deg", "physics_mode",
+              "arm_mass_kg", "puck_thickness_m"};
   }
   return {};
 }
@@ -72,6 +74,15 @@ void read_wedge_keys(const MapReader& plant, PlantSpec& spec) {
     plant.fail("puck_radius_m", "a point puck (0 m) in the physics backend",
                "a radius in (0, 0.2] m (only the maps and exact models take a point puck)");
   spec.puck_mass_kg = plant.number("puck_mass_kg", {0, 10, kOpen, kClosed, "kg"}, 0.05);
+  // The rigid-body simulation's own keys: meaningless for the analytic backends.
+  if (physics) {
+    spec.ideal_physics = plant.choice("physics_mode", {"full", "ideal"}, std::string("full")) == "ideal";
+    spec.arm_mass_kg = plant.number("arm_mass_kg", {0, 100, kOpen, kClosed, "kg"}, 1.0);
+    spec.puck_thickness_m = plant.number("puck_thickness_m", {0, 0.2, kOpen, kClosed, "m"}, 0.01);
+  } else {
+    for (const char* key : {"physics_mode", "arm_mass_kg", "puck_thickness_m"})
+      plant.refuse(key, "applies only to the physics backend", "backend: physics, or no " + std::string(key));
+  }
   if (spec.kind == PlantKind::kWiper) {
     spec.theta_rad = plant.degrees("theta_deg", {0, 90, kOpen, kOpen, "deg"}, 40.0);
     spec.pivot_separation_m = plant.number("pivot_separation_m", {0, 1, kClosed, kClosed, "m"}, 0.10);
@@ -186,7 +197,7 @@ Backend backend_from(const std::string& name) {
 }
 
 const std::vector<std::string>& output_item_names() {
-  static const std::vector<std::string> names = {"impacts", "detections", "arms",
+  static const std::vector<std::string> names = {"impacts", "detections", "trajectory",
                                                  "summary", "figures",    "video"};
   return names;
 }

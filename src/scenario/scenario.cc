@@ -18,7 +18,7 @@ const char* to_string(OutputItem item) {
   switch (item) {
     case OutputItem::kImpacts: return "impacts";
     case OutputItem::kDetections: return "detections";
-    case OutputItem::kArms: return "arms";
+    case OutputItem::kTrajectory: return "trajectory";
     case OutputItem::kSummary: return "summary";
     case OutputItem::kFigures: return "figures";
     case OutputItem::kVideo: return "video";

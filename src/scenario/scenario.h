@@ -44,6 +44,9 @@ struct PlantSpec {
   double arm_length_m = 0;        // Wiper: L from the pivot
   double puck_radius_m = 0;       // wedges: 0 is the thesis's point puck
   double puck_mass_kg = 0;        // wedges (physics)
+  double puck_thickness_m = 0.01; // wedges (physics)
+  double arm_mass_kg = 1.0;       // each arm (physics)
+  bool ideal_physics = false;     // physics: arms of infinite mass on their commands, no friction
   double arm_min = 0, arm_max = 0;  // the arms' range: rad (Wiper) or m (square wedge, ball)
   bool operator==(const PlantSpec&) const = default;
 };
@@ -92,7 +95,7 @@ struct StopCondition {  // whichever comes first
   bool operator==(const StopCondition&) const = default;
 };
 
-enum class OutputItem { kImpacts, kDetections, kArms, kSummary, kFigures, kVideo };
+enum class OutputItem { kImpacts, kDetections, kTrajectory, kSummary, kFigures, kVideo };
 const char* to_string(OutputItem item);
 
 struct OutputSpec {

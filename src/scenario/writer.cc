@@ -61,6 +61,11 @@ void write_plant(YAML::Emitter& out, const PlantSpec& plant) {
     out << Key << "puck_radius_m" << Value << number(plant.puck_radius_m);
     out << Key << "puck_mass_kg" << Value << number(plant.puck_mass_kg);
   }
+  if (plant.backend == Backend::kPhysics) {
+    out << Key << "physics_mode" << Value << (plant.ideal_physics ? "ideal" : "full");
+    out << Key << "arm_mass_kg" << Value << number(plant.arm_mass_kg);
+    out << Key << "puck_thickness_m" << Value << number(plant.puck_thickness_m);
+  }
   if (wiper) {
     out << Key << "arm_min_deg" << Value << degrees_text(plant.arm_min);
     out << Key << "arm_max_deg" << Value << degrees_text(plant.arm_max);

@@ -21,5 +21,5 @@ stop:
   impacts: 500
 output:
   directory: out/square
-  write: [impacts, detections, arms]
+  write: [impacts, detections, trajectory]
   frame_rate_hz: 60
