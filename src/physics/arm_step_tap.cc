@@ -33,6 +33,7 @@ PlantStatus ArmStepTap::advance(double t_end_s, const ArmCommand& command,
     for (std::size_t i = 0; i < 2; ++i) {
       sample.rate_radps[i] = now.arms[i].velocity;
       sample.acceleration_radps2[i] = dt > 0 ? (now.arms[i].velocity - last_.arms[i].velocity) / dt : 0.0;
+      sample.drive_acceleration_radps2[i] = plant_.arm_drive_acceleration(static_cast<int>(i));
     }
     samples_.push_back(sample);
     last_ = now;

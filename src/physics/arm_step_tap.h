@@ -6,8 +6,9 @@
 // rate. It is itself a Plant (it forwards everything), so run_closed_loop or
 // a hand-written loop can drive it unchanged.
 //
-//   outputs  samples(): per step, t and each arm's intrinsic rate and
-//            (rate - previous rate) / step; clear_samples() after reading
+//   outputs  samples(): per step, t and each arm's intrinsic rate,
+//            (rate - previous rate) / step and the motor's own share of that
+//            acceleration; clear_samples() after reading
 
 #include <array>
 #include <string>
@@ -21,6 +22,10 @@ struct ArmStepSample {
   double t_s = 0;
   std::array<double, 2> rate_radps{};
   std::array<double, 2> acceleration_radps2{};
+  // What the motor and the arm's weight alone gave it (PhysicsWorld::
+  // arm_drive_acceleration; NaN where unknown): the reference against which
+  // an impact's kick stands out.
+  std::array<double, 2> drive_acceleration_radps2{};
 };
 
 class ArmStepTap final : public Plant {

@@ -26,6 +26,12 @@ double ArmSpec::effective_inertia_kgm2() const {
 
 double PhysicsModel::plane_gravity_mps2() const { return table.g_mps2 * std::sin(table.incline_rad); }
 
+double PhysicsModel::arm_pivot_inertia_kgm2() const {
+  // The hinge sits on the inner face's end: L/2 along and w/2 across from the centre.
+  const double offset2 = (arm.length_m * arm.length_m + arm.width_m * arm.width_m) / 4;
+  return arm.effective_inertia_kgm2() + arm.mass_kg * offset2 + motor.rotor_inertia_kgm2;
+}
+
 void PhysicsModel::validate() const {
   require_in_range("theta", theta_rad * kDegPerRad, 0.0, 90.0, Bound::kOpen, Bound::kOpen, "deg");
   require_in_range("table.incline", table.incline_rad * kDegPerRad, 0.0, 90.0, Bound::kClosed,

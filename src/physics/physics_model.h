@@ -43,7 +43,10 @@ struct PuckSpec {
 };
 
 struct ArmSpec {
-  double length_m = 0.60;      // L, from the pivot to the tip along the inner face
+  // L, from the pivot to the tip along the inner face. The thesis's orbits hit
+  // the arms 0.7 m (Section 6.6.1) and 0.92 m (Chapter 7: theta 40 deg,
+  // omega 1.1 pi rad/s) from the pivots, so its arms are longer than that.
+  double length_m = 1.20;
   double width_m = 0.02;       // in the table plane, behind the inner face
   double height_m = 0.03;      // along the table normal
   double mass_kg = 1.0;
@@ -51,8 +54,26 @@ struct ArmSpec {
   double effective_inertia_kgm2() const;
 };
 
+// How the full-mode arm's motor is driven (arm_servo.h).
+enum class ServoKind {
+  // A torque, computed at each step's start from the command and the measured
+  // arm (feed-forward of inertia and gravity plus a critically damped PD at
+  // bandwidth servo_gain), clamped to the torque limit and held over the step.
+  // Inside an impact the arm is a free body on its hinge: the impact is the
+  // two-body impact, and the servo answers from the next step, as a real motor
+  // whose torque cannot change within the impact's millisecond.
+  kTorque,
+  // Bullet's hinge velocity motor, target mu_dot + Kp (mu_c - mu), with the
+  // torque limit as its per-step impulse cap. It acts INSIDE the contact
+  // solve: any impact whose angular impulse stays under torque_limit * step is
+  // absorbed entirely (the arm behaves as infinitely massive), larger ones are
+  // reduced by that cap; the outcome of an impact then depends on the step.
+  kVelocity,
+};
+
 struct MotorSpec {
-  double servo_gain_per_s = 200.0;     // Kp of the velocity servo; Kp * step must stay below 0.5
+  ServoKind servo = ServoKind::kTorque;
+  double servo_gain_per_s = 200.0;     // the servo's bandwidth (Kp); Kp * step must stay below 0.5
   double torque_limit_Nm = 5.0;        // the motor's peak torque (impulse cap per step)
   double speed_limit_radps = 20.0;     // commanded rates are clamped to this
   double rotor_inertia_kgm2 = 0.0;     // reflected rotor inertia, added to the arm's
@@ -77,6 +98,9 @@ struct PhysicsModel {
 
   // In-plane gravity g sin(incline), along -y.
   double plane_gravity_mps2() const;
+  // One arm's moment of inertia about its pivot's axis: the box's about its
+  // centre, its centre's offset from the hinge (parallel axes) and the rotor's.
+  double arm_pivot_inertia_kgm2() const;
   // Refuses impossible physics (ParameterError): e outside [0, 1], friction < 0,
   // non-positive masses or sizes, theta outside (0, 90) deg, incline outside
   // [0, 90) deg, a step outside (0, 0.01] s, Kp * step >= 0.5, ...

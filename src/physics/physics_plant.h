@@ -37,6 +37,8 @@ class PhysicsPlant final : public Plant {
   PlantSnapshot snapshot() const override;
 
   PuckState puck() const { return world_.puck(); }
+  // PhysicsWorld::arm_drive_acceleration: what motor and weight alone did to arm i in the last step.
+  double arm_drive_acceleration(int i) const { return world_.arm_drive_acceleration(i); }
   const std::vector<PhysicsImpact>& impact_records() const { return records_; }
 
  private:

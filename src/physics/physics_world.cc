@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "physics/arm_geometry.h"
+#include "physics/arm_servo.h"
 #include "physics/bullet_world.h"
 #include "physics/impact_refinement.h"
 #include "physics/world_impl.h"
@@ -88,6 +89,18 @@ void PhysicsWorld::Impl::drive_arms() {
       bullet_.place_arm(i, current_.position(i, t), current_.velocity(i, t));
       continue;
     }
+    if (model_.motor.servo == ServoKind::kTorque) {
+      const ArmSetpoint setpoint{current_.position(i, t), current_.velocity(i, t),
+                                 current_.command.arms[static_cast<std::size_t>(i)].acceleration};
+      const ArmSample measured = arm(i);
+      const double torque = servo_torque_Nm(model_, i, measured, setpoint);
+      drive_acceleration_[static_cast<std::size_t>(i)] =
+          (torque - gravity_hold_torque_Nm(model_, i, measured.position)) / model_.arm_pivot_inertia_kgm2();
+      bullet_.hinge(i)->enableAngularMotor(false, 0, 0);
+      // Counter-clockwise about the table normal; Bullet clears it after the step.
+      bullet_.arm(i).applyTorque({0, 0, sign_of(i) * torque});
+      continue;
+    }
     const double target_mean_rate = (current_.position(i, t + dt) - current_.position(i, t)) / dt;
     const double error = current_.position(i, t) - bullet_.arm_mu(i);
     const double limit = model_.motor.speed_limit_radps;
@@ -159,6 +172,9 @@ double PhysicsWorld::puck_yaw_rad() const {
   return 2.0 * std::atan2(q.z(), q.w());
 }
 ArmSample PhysicsWorld::arm(int i) const { return impl_->arm(i); }
+double PhysicsWorld::arm_drive_acceleration(int i) const {
+  return impl_->drive_acceleration_[static_cast<std::size_t>(i)];
+}
 const PhysicsModel& PhysicsWorld::model() const { return impl_->model_; }
 const std::string& PhysicsWorld::lost_reason() const { return impl_->lost_reason_; }
 

@@ -54,6 +54,11 @@ class PhysicsWorld {
   // The puck's rotation about the table normal, wrapped to (-pi, pi].
   double puck_yaw_rad() const;
   ArmSample arm(int i) const;
+  // The intrinsic angular acceleration that arm i's motor and weight alone gave
+  // it over the last step (ServoKind::kTorque; NaN for the velocity motor,
+  // which acts inside the contact solve, and in ideal mode). The arm's
+  // measured acceleration minus this is what its contacts did.
+  double arm_drive_acceleration(int i) const;
   const PhysicsModel& model() const;
   // Empty while the puck is in the wedge; otherwise how it was lost.
   const std::string& lost_reason() const;

@@ -53,6 +53,8 @@ struct PhysicsWorld::Impl {
   StepStart start_;
   std::array<ArmContact, 2> contacts_{};
   std::array<bool, 2> touching_{false, false};
+  std::array<double, 2> drive_acceleration_{std::numeric_limits<double>::quiet_NaN(),
+                                            std::numeric_limits<double>::quiet_NaN()};
   std::string lost_reason_;
 
   double time_s() const;

@@ -23,6 +23,19 @@ void AccelerometerSensorModel::validate() const {
                    Bound::kOpen, "Hz");
 }
 
+double impact_threshold_radps2(const SmallestImpact& impact) {
+  require_positive("smallest_impact.speed", impact.speed_mps, "m/s");
+  require_positive("smallest_impact.distance", impact.distance_m, "m");
+  require_positive("smallest_impact.puck_mass", impact.puck_mass_kg, "kg");
+  require_positive("smallest_impact.arm_pivot_inertia", impact.arm_pivot_inertia_kgm2, "kg m^2");
+  require_positive("smallest_impact.step", impact.step_s, "s");
+  const double r = impact.distance_m, m = impact.puck_mass_kg;
+  const double arm_mass_at_r = impact.arm_pivot_inertia_kgm2 / (r * r);
+  const double impulse = (1 + impact.restitution) * m * arm_mass_at_r / (m + arm_mass_at_r) * impact.speed_mps;
+  const double rate_jump = r * impulse / impact.arm_pivot_inertia_kgm2;
+  return 0.5 * rate_jump / impact.step_s;
+}
+
 AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count)
     : model_(model), random_(model.seed),
       false_detections_(model.false_rate_hz, arm_count, random_) {
@@ -41,6 +54,18 @@ void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps) {
   if (differentiable) sample_acceleration(t_s, arm, (rate_radps - previous) / dt);
 }
 
+void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps,
+                                      double drive_acceleration_radps2) {
+  if (std::isnan(drive_acceleration_radps2)) return sample_rate(t_s, arm, rate_radps);
+  ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
+  const bool differentiable = f.has_rate && t_s > f.rate_t_s;
+  const double dt = t_s - f.rate_t_s, previous = f.rate;
+  f.has_rate = true;
+  f.rate_t_s = t_s;
+  f.rate = rate_radps;
+  if (differentiable) test_residual(t_s, arm, (rate_radps - previous) / dt - drive_acceleration_radps2);
+}
+
 void AccelerometerSensor::sample_acceleration(double t_s, int arm, double acceleration_radps2) {
   ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
   if (!f.has_acceleration) {
@@ -57,8 +82,13 @@ void AccelerometerSensor::sample_acceleration(double t_s, int arm, double accele
   const double dt = std::max(0.0, t_s - f.acceleration_t_s);
   f.low_pass += dt / (model_.high_pass_time_constant_s + dt) * high_pass;
   f.acceleration_t_s = t_s;
-  f.peak = std::max(f.peak, std::abs(high_pass));
-  if (std::abs(high_pass) >= model_.threshold_radps2 && t_s >= f.refractory_until_s) {
+  test_residual(t_s, arm, high_pass);
+}
+
+void AccelerometerSensor::test_residual(double t_s, int arm, double residual_radps2) {
+  ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
+  f.peak = std::max(f.peak, std::abs(residual_radps2));
+  if (std::abs(residual_radps2) >= model_.threshold_radps2 && t_s >= f.refractory_until_s) {
     // The refractory period starts at every crossing, reported or missed: the
     // servo's recovery from a missed impact must not report it late.
     f.refractory_until_s = t_s + model_.refractory_s;

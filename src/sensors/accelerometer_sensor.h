@@ -10,7 +10,18 @@
 // impact). Like ImpactSensorModel: latency, uniform jitter, missed and
 // spurious (Poisson) detections, every draw from the model's seed.
 //
-//   inputs   sample_rate(t, arm, rate) per arm per physics step
+// Two ways to tell the impact from the arm's own motion:
+//   - sample_rate(t, arm, rate, drive_acceleration): the caller knows what the
+//     motor and the arm's weight alone did over the step (a torque-driven
+//     arm: physics::ArmStepTap); the residual, measured minus drive, is the
+//     contacts' kick alone, zero for any commanded motion, so the threshold
+//     can sit just under the kick of the slowest impact of interest
+//     (impact_threshold_radps2);
+//   - sample_rate(t, arm, rate): a 10 ms high-pass stands in for the drive;
+//     the servo's own corrections then pass it, and the threshold must stay
+//     above them (the default 60 rad/s^2 hears impacts above about 0.5 m/s).
+//
+//   inputs   sample_rate(t, arm, rate[, drive]) per arm per physics step
 //   outputs  collect(t, ready): ImpactEvents time-stamped at the detecting
 //            sample plus latency and jitter, in time order
 
@@ -23,11 +34,27 @@
 
 namespace wiper::sensors {
 
+// The smallest impact a detector must hear, and the arm it hits.
+struct SmallestImpact {
+  double speed_mps = 0.05;             // normal approach speed
+  double distance_m = 0.3;             // from the pivot (the lever of the kick)
+  double puck_mass_kg = 0.05;
+  double arm_pivot_inertia_kgm2 = 0.48;  // physics::PhysicsModel::arm_pivot_inertia_kgm2()
+  double restitution = 0.7;
+  double step_s = 1e-3;                // the rate's sampling step
+};
+// The arm's rate jump from that impact (two-body law: the arm is a mass
+// M = I / r^2 at the contact, the puck leaves with (1 + e) m M / (m + M) v of
+// impulse), over one step, halved: a residual threshold with a factor two of
+// margin below the slowest kick of interest.
+double impact_threshold_radps2(const SmallestImpact& impact);
+
 struct AccelerometerSensorModel {
-  // |high-passed angular acceleration| that counts as an impact. The default
-  // sits above the servo's own authority on the default arm (5 N m peak over
-  // about 0.12 kg m^2, plus in-plane gravity: under 50 rad/s^2) and below the
-  // spike of a 0.5 m/s impact at the orbit's distance.
+  // |residual angular acceleration| that counts as an impact. The default
+  // suits the high-pass: above the servo's own corrections (5 N m over the
+  // 0.12 kg m^2 of a 0.6 m, 1 kg arm: under 50 rad/s^2) and below the kick of
+  // a 0.5 m/s impact at the orbit's distance. With the drive acceleration,
+  // take impact_threshold_radps2 instead.
   double threshold_radps2 = 60.0;
   double high_pass_time_constant_s = 0.01;  // removes the commanded motion's acceleration
   double refractory_s = 0.1;                // per arm, from each crossing (reported or not)
@@ -45,13 +72,17 @@ class AccelerometerSensor {
   // The arm's intrinsic rate at t_s (strictly after its previous sample); the
   // acceleration is the difference quotient with the previous sample.
   void sample_rate(double t_s, int arm, double rate_radps);
+  // As above, with the acceleration the arm's motor and weight alone gave it
+  // over the step ending at t_s (NaN: unknown, the high-pass is used).
+  void sample_rate(double t_s, int arm, double rate_radps, double drive_acceleration_radps2);
   // The arm's measured angular acceleration at t_s.
   void sample_acceleration(double t_s, int arm, double acceleration_radps2);
   // Appends, in time order, the detections available by t_s (spurious included).
   void collect(double t_s, std::vector<ImpactEvent>& ready);
 
   // Diagnostics: threshold crossings so far (reported or missed), and the
-  // largest |high-pass| of each arm so far (to measure the threshold's margin).
+  // largest |residual| (high-pass, or measured minus drive) of each arm so
+  // far (to measure the threshold's margin).
   int crossings() const { return crossings_; }
   double peak_high_pass(int arm) const { return arms_[static_cast<std::size_t>(arm)].peak; }
 
@@ -71,6 +102,7 @@ class AccelerometerSensor {
   DetectionQueue queue_;
   int crossings_ = 0;
   void detect(double t_s, int arm);
+  void test_residual(double t_s, int arm, double residual_radps2);
 };
 
 }  // namespace wiper::sensors

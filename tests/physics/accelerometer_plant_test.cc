@@ -3,7 +3,10 @@
 // "sinusoidal" controller (6.62) at A = 9 deg, omega = 1.1 pi rad/s, the arms'
 // rates tapped every physics step (physics/arm_step_tap.h). run_closed_loop
 // takes the concrete ImpactSensor, so the loop is driven here by hand in the
-// same order: collect, on_impact, on_tick, advance, feed the sensor.
+// same order: collect, on_impact, on_tick, advance, feed the sensor. The
+// sensor gets each arm's drive acceleration (what its torque servo and weight
+// alone did), so it listens to the contacts' kick alone, with the threshold
+// derived from the slowest impact of interest (0.05 m/s at 0.3 m).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 #include <string>
 
 #include "controllers/registry.h"
+#include "physics/arm_geometry.h"
 #include "physics/arm_step_tap.h"
 #include "physics/physics_plant.h"
 #include "start_on_command.h"
@@ -33,10 +37,12 @@ std::unique_ptr<controllers::Controller> sinusoidal() {
 }
 
 // The arms start on the controller's first command, at its rate.
+// The heavy arms of open_loop_orbit_test.cc, on which the orbit converges.
 PhysicsPlantConfig full_plant(const PuckState& puck) {
   PhysicsPlantConfig config;
   config.model.mode = PhysicsMode::kFull;
-  config.model.arm.length_m = 1.2;  // as open_loop_orbit_test.cc: the orbit's impacts are at 0.92 m
+  config.model.arm.mass_kg = 4.0;
+  config.model.motor.torque_limit_Nm = 20.0;
   config.t0_s = 0.72;
   config.puck = puck;
   test::start_arms_on_first_command(config, *sinusoidal());
@@ -66,7 +72,8 @@ LoopRun drive(PhysicsPlant& plant, sensors::AccelerometerSensor& sensor, double 
     tap.clear_samples();
     const PlantStatus status = tap.advance(t0 + static_cast<double>(tick + 1) * kTick, command, run.truth);
     for (const ArmStepSample& s : tap.samples())
-      for (int i = 0; i < 2; ++i) sensor.sample_rate(s.t_s, i, s.rate_radps[i]);
+      for (int i = 0; i < 2; ++i)
+        sensor.sample_rate(s.t_s, i, s.rate_radps[i], s.drive_acceleration_radps2[i]);
     if (status != PlantStatus::kRunning) {
       run.lost = tap.lost_reason();
       break;
@@ -102,50 +109,106 @@ Matching match(const LoopRun& run, double window_s) {
   return m;
 }
 
-// The throw of open_loop_orbit_test.cc; with the default 5 N m motor the puck
-// is lost after about 5 s (measured there), so these runs stop at the loss.
+// The throw of open_loop_orbit_test.cc: it converges to the period-one orbit.
 const PuckState kThrown{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
 
-TEST(AccelerometerPlant, DetectsEveryImpactOnceWithinOneStep) {
+sensors::AccelerometerSensorModel listening(const PhysicsModel& model) {
+  sensors::SmallestImpact smallest;
+  smallest.speed_mps = 0.05;
+  smallest.distance_m = 0.3;
+  smallest.puck_mass_kg = model.puck.mass_kg;
+  smallest.arm_pivot_inertia_kgm2 = model.arm_pivot_inertia_kgm2();
+  smallest.restitution = model.contact.restitution;
+  smallest.step_s = model.step_s;
+  sensors::AccelerometerSensorModel sensor;
+  sensor.threshold_radps2 = sensors::impact_threshold_radps2(smallest);
+  return sensor;
+}
+
+TEST(AccelerometerPlant, DetectsEveryImpactOfTheOrbitOnceWithinTwoSteps) {
   PhysicsPlant plant(full_plant(kThrown));
-  sensors::AccelerometerSensor sensor({}, 2);
-  const LoopRun run = drive(plant, sensor, 20.0);
-  std::printf("run ended: %s\n", run.lost.empty() ? "completed" : run.lost.c_str());
-  ASSERT_GE(run.truth.size(), 8u);
+  const sensors::AccelerometerSensorModel model = listening(full_plant(kThrown).model);
+  sensors::AccelerometerSensor sensor(model, 2);
+  const LoopRun run = drive(plant, sensor, 60.0);
+  ASSERT_TRUE(run.lost.empty()) << run.lost;
+  ASSERT_GE(run.truth.size(), 60u);
   const Matching m = match(run, 5e-3);
   double slowest = 1e9;
   for (const TrueImpact& i : run.truth) slowest = std::min(slowest, -i.normal_velocity_before);
-  std::printf("%zu impacts (slowest %.3f m/s), %zu detections: matched %d, missed %d, spurious %d; "
-              "delay mean %.3f ms, worst %.3f ms; peak |high-pass| right %.0f left %.0f rad/s^2\n",
-              run.truth.size(), slowest, run.detected.size(), m.matched, m.unmatched_truth, m.spurious,
-              1e3 * m.mean_delay_s, 1e3 * m.worst_delay_s, sensor.peak_high_pass(0),
-              sensor.peak_high_pass(1));
-  // Measured: 5 of 8 detected; the 3 missed are the slow impacts of the
-  // transient (down to 0.48 m/s), whose spike falls below 60 rad/s^2.
-  EXPECT_GE(m.matched, 5);
-  EXPECT_EQ(m.spurious, 0);  // no double detection: the servo's recovery stays silent
-  // Measured latency 1.7-1.9 ms: the rate jump shows in the difference
-  // quotient one step after the step holding the impact.
+  std::printf("threshold %.3f rad/s^2; %zu impacts (slowest %.3f m/s), %zu detections: matched %d, "
+              "missed %d, spurious %d; delay mean %.3f ms, worst %.3f ms\n",
+              model.threshold_radps2, run.truth.size(), slowest, run.detected.size(), m.matched,
+              m.unmatched_truth, m.spurious, 1e3 * m.mean_delay_s, 1e3 * m.worst_delay_s);
+  EXPECT_EQ(m.matched, static_cast<int>(run.truth.size()));
+  EXPECT_EQ(m.spurious, 0);  // no double detection: the servo's recovery is in the drive
+  // The rate jump shows in the step after the one holding the impact.
   EXPECT_LE(m.worst_delay_s, 2 * kTick + 1e-9);
+}
+
+// A puck fired at the arm, held on its command on the incline (the servo
+// carries its weight), at each speed of interest and two distances.
+TEST(AccelerometerPlant, HearsEveryImpactFromFiveCentimetresToFiveMetresPerSecond) {
+  PhysicsModel machine = full_plant(kThrown).model;
+  const sensors::AccelerometerSensorModel model = listening(machine);
+  for (double r : {0.3, 0.9}) {
+    for (double speed : {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0}) {
+      const ArmPose pose = arm_pose(machine, 0, 0.0, 0.0);
+      const Eigen::Vector2d start =
+          pose.pivot + r * pose.direction + (machine.puck.radius_m + 0.4 * speed * kTick) * pose.normal;
+      PhysicsPlantConfig config;
+      config.model = machine;
+      config.puck = {start, -speed * pose.normal, 0.0};
+      PhysicsPlant plant(config);
+      ArmStepTap tap(plant);
+      sensors::AccelerometerSensor sensor(model, 2);
+      std::vector<TrueImpact> truth;
+      std::vector<ImpactEvent> detected;
+      for (int k = 0; k < 20 && truth.empty(); ++k) {
+        tap.clear_samples();
+        tap.advance(tap.time_s() + kTick, ArmCommand{}, truth);
+        for (const ArmStepSample& s : tap.samples())
+          for (int i = 0; i < 2; ++i)
+            sensor.sample_rate(s.t_s, i, s.rate_radps[i], s.drive_acceleration_radps2[i]);
+      }
+      for (int k = 0; k < 3; ++k) {  // the kick is sampled one step later
+        tap.clear_samples();
+        tap.advance(tap.time_s() + kTick, ArmCommand{}, truth);
+        for (const ArmStepSample& s : tap.samples())
+          for (int i = 0; i < 2; ++i)
+            sensor.sample_rate(s.t_s, i, s.rate_radps[i], s.drive_acceleration_radps2[i]);
+      }
+      sensor.collect(tap.time_s(), detected);
+      ASSERT_FALSE(truth.empty()) << speed;
+      std::printf("r %.1f m, %.2f m/s: %zu detections, residual peak %.2f rad/s^2 (threshold %.2f)\n",
+                  r, -truth[0].normal_velocity_before, detected.size(), sensor.peak_high_pass(0),
+                  model.threshold_radps2);
+      ASSERT_EQ(detected.size(), 1u) << "r " << r << " speed " << speed;
+      EXPECT_EQ(detected[0].arm, 0);
+      EXPECT_GE(detected[0].t_s, truth[0].t_s);
+      EXPECT_LE(detected[0].t_s, truth[0].t_s + 2 * kTick + 1e-9);
+    }
+  }
 }
 
 TEST(AccelerometerPlant, ServoMotionAloneNeverFires) {
   // The puck thrown up the table out of reach: 20 s of the 9 deg sinusoid
   // against in-plane gravity, and not one impact.
   PhysicsPlant plant(full_plant({{0.0, 0.4}, {0.0, 30.0}, 0.0}));
-  sensors::AccelerometerSensor sensor({}, 2);
+  const sensors::AccelerometerSensorModel model = listening(full_plant(kThrown).model);
+  sensors::AccelerometerSensor sensor(model, 2);
   const LoopRun run = drive(plant, sensor, 20.0);
   ASSERT_TRUE(run.lost.empty()) << run.lost;
   ASSERT_TRUE(run.truth.empty());
-  std::printf("no impact in 20 s: %zu detections; peak |high-pass| right %.3f left %.3f rad/s^2\n",
-              run.detected.size(), sensor.peak_high_pass(0), sensor.peak_high_pass(1));
+  std::printf("no impact in 20 s: %zu detections; peak |residual| right %.2e left %.2e rad/s^2 "
+              "(threshold %.3f)\n",
+              run.detected.size(), sensor.peak_high_pass(0), sensor.peak_high_pass(1),
+              model.threshold_radps2);
   EXPECT_TRUE(run.detected.empty());
-  EXPECT_LT(std::max(sensor.peak_high_pass(0), sensor.peak_high_pass(1)),
-            sensors::AccelerometerSensorModel{}.threshold_radps2 / 10);
+  EXPECT_LT(std::max(sensor.peak_high_pass(0), sensor.peak_high_pass(1)), model.threshold_radps2 / 10);
 }
 
 TEST(AccelerometerPlant, SeededFaultsOnThePlant) {
-  sensors::AccelerometerSensorModel model;
+  sensors::AccelerometerSensorModel model = listening(full_plant(kThrown).model);
   model.latency_s = 2e-3;
   model.jitter_s = 1e-3;
   model.miss_probability = 0.25;
@@ -159,9 +222,9 @@ TEST(AccelerometerPlant, SeededFaultsOnThePlant) {
   std::printf("%zu impacts: missed %.3f (model 0.25), %d spurious in 60 s (model 30), delay mean "
               "%.3f ms worst %.3f ms\n",
               run.truth.size(), missed, m.spurious, 1e3 * m.mean_delay_s, 1e3 * m.worst_delay_s);
-  // Only 8 impacts before the loss: the miss rate is checked statistically in
-  // tests/sensors; here, 30 false detections expected in 60 s (Poisson sd 5.5).
-  EXPECT_LE(sensor.crossings(), static_cast<int>(run.truth.size()));
+  // 66 impacts: 16.5 missed expected (binomial sd 3.5); 30 false in 60 s (Poisson sd 5.5).
+  EXPECT_EQ(sensor.crossings(), static_cast<int>(run.truth.size()));
+  EXPECT_NEAR(missed, 0.25, 0.16);
   EXPECT_NEAR(m.spurious, 30, 17);
   EXPECT_GE(m.mean_delay_s, model.latency_s);
   EXPECT_LE(m.worst_delay_s, model.latency_s + model.jitter_s + 2 * kTick + 1e-9);

@@ -1,4 +1,6 @@
-// The arm servo: tracking of the thesis's sinusoid, and the hit of a 2 m/s puck.
+// The arm servo (physics/arm_servo.h) on the default machine (1 kg, 1.2 m arms
+// on the 15 deg table, 5 N m): tracking of the thesis's sinusoid, and the hit
+// of a 2 m/s puck at the orbit's distance from the pivot.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,11 +25,13 @@ ArmCommand sinusoid(double t) {
 
 TEST(Motor, TracksTheSinusoidAndRecoversFromAnImpact) {
   PhysicsModel model;
-  model.table.incline_rad = 0;  // the puck rests until it is thrown
-  const ArmPose pose = arm_pose(model, 0, 0.0, 0.0);
-  const Eigen::Vector2d far = pose.pivot + 0.3 * pose.direction + 0.2 * pose.normal;
+  // The sinusoid's peak I_p A omega^2 = 0.9 N m plus the arm's weight, up to 1.1 N m.
+  const double needed = model.arm_pivot_inertia_kgm2() * kAmplitude * kOmega * kOmega;
+  EXPECT_LT(needed + model.arm.mass_kg * model.plane_gravity_mps2() * model.arm.length_m / 2,
+            model.motor.torque_limit_Nm);
   const ArmSample start{0.0, kAmplitude * kOmega};  // at mu_dot(0): no saturation
-  PhysicsWorld world(model, 0.0, {far, {0, 0}, 0}, {start, start});
+  // The puck is thrown up the table, out of the arms' reach.
+  PhysicsWorld world(model, 0.0, {{0.0, 0.4}, {0, 30}, 0}, {start, start});
   std::vector<PhysicsImpact> impacts;
   double sum2 = 0;
   int n = 0;
@@ -40,16 +44,16 @@ TEST(Motor, TracksTheSinusoidAndRecoversFromAnImpact) {
   }
   const double rms_deg = std::sqrt(sum2 / n) * 180 / std::numbers::pi;
   std::printf("tracking RMS error %.3g deg\n", rms_deg);
-  EXPECT_LT(rms_deg, 0.01);  // measured 2.3e-7 deg (Kp = 200 /s, 60 solver iterations)
+  EXPECT_LT(rms_deg, 0.01);  // measured 4.5e-7 deg (torque servo, Kp = 200 /s)
   EXPECT_TRUE(impacts.empty());
   EXPECT_TRUE(world.lost_reason().empty());
 }
 
 TEST(Motor, DeviationAndRecoveryAfterATwoMetrePerSecondImpact) {
   PhysicsModel model;
-  model.table.incline_rad = 0;
   const ArmPose pose = arm_pose(model, 0, 0.0, 0.0);
-  const Eigen::Vector2d start = pose.pivot + 0.3 * pose.direction + (model.puck.radius_m + 0.004) * pose.normal;
+  // 0.9 m out: the orbit's impact distance (open_loop_orbit_test.cc).
+  const Eigen::Vector2d start = pose.pivot + 0.9 * pose.direction + (model.puck.radius_m + 0.004) * pose.normal;
   PhysicsWorld world(model, 0.0, {start, -2.0 * pose.normal, 0}, {});
   std::vector<PhysicsImpact> impacts;
   double worst = 0, recovered_s = -1;
@@ -63,9 +67,12 @@ TEST(Motor, DeviationAndRecoveryAfterATwoMetrePerSecondImpact) {
   ASSERT_EQ(impacts.size(), 1u);
   std::printf("2 m/s impact: peak deviation %.3g mrad, back within 0.01 mrad after %.1f ms\n",
               worst * 1e3, recovered_s * 1e3);
-  EXPECT_GT(worst, 1e-4);  // a finite-mass arm with a 5 N m motor is pushed
+  // Measured 5.35 mrad, back after 90 ms: the impact turns the arm at 0.29 rad/s
+  // (two-body law), and the servo, 4 N m left over the arm's weight, needs
+  // 0.29 * 0.48 / 4 = 35 ms to stop it, then returns it.
+  EXPECT_GT(worst, 1e-3);
   EXPECT_LT(worst, 0.02);
-  EXPECT_GT(recovered_s, 0);
+  EXPECT_GT(recovered_s, 0.03);
   EXPECT_LT(recovered_s, 0.2);
 }
 

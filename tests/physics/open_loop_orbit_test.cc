@@ -6,19 +6,25 @@
 // flight lasts pi / omega (n = 2m - 1 = 1) to 0.5 %, in ideal AND full mode.
 //
 // Measured (1 kHz, 1.2 m arms, puck thrown at t0 = 0.72 s from (0, 0.9) m at
-// (-1.2, 0.2) m/s, 60 s, 66 impacts):
+// (-1.2, 0.2) m/s, 60 s, 66 impacts; torque servo, docs/physics.md):
 //   ideal:                 every flight within 0.5 % from impact 22; steady flight
 //                          0.909085 s (pi/omega 0.909091, -6.7e-6); impacts 0.9182 m
 //                          from both pivots; no spin (frictionless).
-//   full, mu 0, 500 N m:   within 0.5 % from impact 22; 0.909100 s (+9.8e-6);
-//                          0.9176 / 0.9179 m; spin 0.
-//   full, defaults (mu 0.3, 5 N m): LOST between the pivots at 5.57 s after 8
-//                          impacts. Also lost: mu 0 with 5 or 50 N m. mu 0.3 with
-//                          500 N m: 60 s survived, steady flight 0.909753 s (+0.07 %),
-//                          spin +-0.07 rad/s, but the last flights are not all
-//                          within 0.5 % (not converged by this test's criterion).
-//   So full mode needs the motor's torque limit raised (the arm's recoil) AND
-//   friction removed; the test says so in its settings.
+//   full, defaults (1 kg arms, 5 N m, mu 0.3): LOST after 8 impacts (5.57 s). It is
+//                          the arm's finite mass: against a 1 kg, 1.2 m arm (0.48
+//                          kg m^2 about its pivot, 0.57 kg at 0.92 m) a 50 g puck's
+//                          restitution relative to the arm's commanded motion is
+//                          1.7 * 0.57 / 0.62 - 1 = 0.563, not 0.7, and at e = 0.563 the
+//                          9 deg sinusoid sits 0.44 deg above the orbit's existence
+//                          limit (8.56 deg): the exact model (ideal mode) with e =
+//                          0.563 loses this throw too. Neither torque (500 N m) nor
+//                          friction 0 saves it: a motor cannot act inside an impact.
+//   full, 4 kg arms, 20 N m, mu 0.3: within 0.5 % from impact 18; steady flight
+//                          0.909086 s (-5e-6); impacts 0.869 m out; spin +-0.04 rad/s
+//                          (e_eff 0.66 at the orbit, higher nearer the pivots). 2 kg arms are lost for
+//                          every torque and friction tried; 3 kg converge from this
+//                          throw but not from one 4 % slower; 5 kg need more than
+//                          10 N m (inertia plus gravity torque peak near 10 N m).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,8 +55,13 @@ constexpr double kThrowTime_s = 0.72;
 const PuckState kThrow{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
 
 struct FullSettings {
-  double friction = 0.3, torque_limit_Nm = 5.0;  // the defaults
+  double friction = 0.3, torque_limit_Nm = 5.0, arm_mass_kg = 1.0;  // the defaults
 };
+// Arms heavy enough for the two-body restitution to stay near e (a steel bar of
+// 1.2 m x 20 x 21 mm, or a lighter arm plus its gearbox's reflected rotor
+// inertia), with a motor of 20 N m: 2.4 times the 8.2 N m peak that the
+// sinusoid's acceleration and the arm's weight on the incline demand.
+constexpr FullSettings kHeavyArms{0.3, 20.0, 4.0};
 
 std::unique_ptr<controllers::Controller> sinusoidal() {
   controllers::ControllerRegistry registry;
@@ -69,6 +80,7 @@ PhysicsPlantConfig thrown_puck(PhysicsMode mode, FullSettings full) {
   config.model.arm.length_m = kArmLength_m;
   config.model.contact.friction = full.friction;
   config.model.motor.torque_limit_Nm = full.torque_limit_Nm;
+  config.model.arm.mass_kg = full.arm_mass_kg;
   config.puck = kThrow;
   config.t0_s = kThrowTime_s;
   test::start_arms_on_first_command(config, *sinusoidal());
@@ -81,8 +93,11 @@ struct OrbitRun {
   int converged_from = -1;  // first impact after which every flight is within tolerance
 };
 
-OrbitRun run_open_loop(PhysicsMode mode, FullSettings full, double duration_s) {
-  PhysicsPlant plant(thrown_puck(mode, full));
+OrbitRun run_open_loop(PhysicsMode mode, FullSettings full, double duration_s,
+                       double restitution = 0.7) {
+  PhysicsPlantConfig config = thrown_puck(mode, full);
+  config.model.contact.restitution = restitution;
+  PhysicsPlant plant(config);
   auto controller = sinusoidal();
   sensors::ImpactSensor sensor(sensors::ImpactSensorModel{}, 2);  // ideal
   run::ClosedLoopOptions options;
@@ -137,19 +152,36 @@ TEST(OpenLoopOrbit, SinusoidStabilisesPeriodOneIdeal) {
   check_period_one(PhysicsMode::kIdeal, {}, "ideal");
 }
 
-// Full mode needs a stiff motor and no friction (measured, not tuned silently):
-// with the default 5 N m the 1 kg arm recoils from each 0.14 N m s impact and
-// the puck is lost (next test); with 500 N m and friction 0.3 the flights
-// settle to 0.07 % but not all within 0.5 %.
-TEST(OpenLoopOrbit, SinusoidStabilisesPeriodOneFullStiffFrictionless) {
-  check_period_one(PhysicsMode::kFull, {0.0, 500.0}, "full, mu 0, 500 N m");
+TEST(OpenLoopOrbit, SinusoidStabilisesPeriodOneFullHeavyArms) {
+  check_period_one(PhysicsMode::kFull, kHeavyArms, "full, 4 kg arms, 20 N m, mu 0.3");
 }
 
-TEST(OpenLoopOrbit, FullModeWithDefaultMotorLosesThePuck) {
+// The defaults' 1 kg arms recoil: the puck is lost. The test pins the cause, not
+// only the outcome: the exact model with the two-body restitution those arms
+// give at the orbit (0.563) loses the same throw, and a 100 times stronger
+// motor does not help (it cannot act within the impact's step).
+TEST(OpenLoopOrbit, FullModeWithDefaultArmsLosesThePuck) {
   const OrbitRun run = run_open_loop(PhysicsMode::kFull, {}, 60.0);
   std::printf("full, defaults: %s after %zu impacts\n", run.result.reason.c_str(),
               run.result.true_impacts.size());
   EXPECT_EQ(run.result.outcome, run::RunOutcome::kLost);
+  EXPECT_LT(run.result.true_impacts.size(), 20u);
+
+  const OrbitRun strong = run_open_loop(PhysicsMode::kFull, {0.3, 500.0, 1.0}, 60.0);
+  std::printf("full, 1 kg arms, 500 N m: %s after %zu impacts\n", strong.result.reason.c_str(),
+              strong.result.true_impacts.size());
+  EXPECT_EQ(strong.result.outcome, run::RunOutcome::kLost);
+
+  const PhysicsModel defaults;
+  const double r = 0.918;  // the orbit's impact distance (ideal run above)
+  const double arm_mass_at_r = defaults.arm_pivot_inertia_kgm2() / (r * r);
+  const double m = defaults.puck.mass_kg;
+  const double e_eff = (1 + defaults.contact.restitution) * arm_mass_at_r / (m + arm_mass_at_r) - 1;
+  EXPECT_NEAR(e_eff, 0.563, 0.001);
+  const OrbitRun exact = run_open_loop(PhysicsMode::kIdeal, {}, 60.0, e_eff);
+  std::printf("ideal, e = %.3f: %s after %zu impacts\n", e_eff, exact.result.reason.c_str(),
+              exact.result.true_impacts.size());
+  EXPECT_EQ(exact.result.outcome, run::RunOutcome::kLost);
 }
 
 }  // namespace

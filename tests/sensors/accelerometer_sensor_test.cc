@@ -147,6 +147,59 @@ TEST(AccelerometerSensor, SameSeedSameDetections) {
   EXPECT_TRUE(differs);
 }
 
+TEST(AccelerometerSensor, ThresholdIsHalfTheSlowestKick) {
+  // 50 g puck, e = 0.7, 0.05 m/s at 0.3 m on an arm of 0.48 kg m^2 about its
+  // pivot: M = 5.33 kg there, impulse 1.7 * 0.0495 * 0.05 N s, rate jump
+  // 0.3 * 0.00421 / 0.48 = 0.00263 rad/s, over 1 ms and halved: 1.316 rad/s^2.
+  SmallestImpact smallest;
+  const double m = 0.05, arm_mass = 0.48 / 0.09;
+  const double jump = 0.3 * 1.7 * m * arm_mass / (m + arm_mass) * 0.05 / 0.48;
+  EXPECT_NEAR(impact_threshold_radps2(smallest), 0.5 * jump / 1e-3, 1e-12);
+  EXPECT_NEAR(impact_threshold_radps2(smallest), 1.316, 1e-3);
+  smallest.speed_mps = 0;
+  EXPECT_THROW(impact_threshold_radps2(smallest), ParameterError);
+}
+
+TEST(AccelerometerSensor, DriveResidualHearsOnlyTheKick) {
+  // The arm's rate follows its drive exactly (any motion: the sinusoid plus a
+  // servo correction accelerating at 10 rad/s^2 for 50 ms every second), except
+  // for one-step kicks of the slowest impact's size every 0.45 s.
+  AccelerometerSensorModel model;
+  SmallestImpact smallest;
+  model.threshold_radps2 = impact_threshold_radps2(smallest);
+  const double kick = 2 * model.threshold_radps2 * kStep;  // the slowest impact's rate jump
+  AccelerometerSensor sensor(model, 1);
+  std::vector<ImpactEvent> events;
+  double rate = 0, next_impact = 0.5;
+  int impacts = 0;
+  for (long n = 1; n <= 20000; ++n) {
+    const double t = static_cast<double>(n) * kStep;
+    const double servo = std::fmod(t, 1.0) < 0.05 ? 10.0 : 0.0;
+    const double drive = -kAmplitude * kOmega * kOmega * std::sin(kOmega * t) + servo;
+    rate += drive * kStep;
+    if (t >= next_impact) {
+      rate -= kick;
+      next_impact += 0.45;
+      ++impacts;
+    }
+    sensor.sample_rate(t, 0, rate, drive);
+    sensor.collect(t, events);
+  }
+  EXPECT_EQ(static_cast<int>(events.size()), impacts);
+  EXPECT_NEAR(sensor.peak_high_pass(0), 2 * model.threshold_radps2, 1e-6);
+  // Without the drive, the high-pass hears the servo's 10 rad/s^2 steps.
+  AccelerometerSensor blind(model, 1);
+  rate = 0;
+  events.clear();
+  for (long n = 1; n <= 2000; ++n) {
+    const double t = static_cast<double>(n) * kStep;
+    rate += (std::fmod(t, 1.0) < 0.05 ? 10.0 : 0.0) * kStep;
+    blind.sample_rate(t, 0, rate);
+    blind.collect(t, events);
+  }
+  EXPECT_FALSE(events.empty());
+}
+
 TEST(AccelerometerSensor, RefusesImpossibleModels) {
   AccelerometerSensorModel model;
   model.threshold_radps2 = 0;
