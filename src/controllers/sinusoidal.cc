@@ -15,6 +15,10 @@
 //                                     chosen so that the orbit's (right) impact
 //                                     phase falls at the reset time t0
 //               phase_shift_rad [rad] square wedge: Phi* of (7.1), the left edge's lag
+//               phase_right_deg,      Wiper: the impact phases omega t* of another
+//               phase_left_deg [deg]  orbit, e.g. a period-two's (6.53) as
+//                                     `wiper analytic fixed-point --n 2 --m 1`
+//                                     prints them; both or neither (then (6.58))
 //
 // Equations:
 //   ball (3.7):          s(t) = A sin(omega t + phi0); impact_at_t0 uses the period-n
@@ -54,7 +58,9 @@ class SinusoidalController final : public Controller {
         m_(static_cast<int>(values.number("m"))),
         phase_(values.number("phase_rad")),
         impact_at_t0_(values.symbol("phase_rad") == "impact_at_t0"),
-        phase_shift_(values.number("phase_shift_rad")) {}
+        phase_shift_(values.number("phase_shift_rad")),
+        orbit_phase_right_(deg_to_rad(values.number("phase_right_deg"))),
+        orbit_phase_left_(deg_to_rad(values.number("phase_left_deg"))) {}
 
   void reset(const PlantConstants& constants, double t0_s) override {
     constants_ = constants;
@@ -86,6 +92,7 @@ class SinusoidalController final : public Controller {
   double phase_;
   bool impact_at_t0_;
   double phase_shift_;
+  double orbit_phase_right_, orbit_phase_left_;  // NaN: the period-one phases of (6.58)
   PlantConstants constants_;
   Wave waves_[kMaxArms];
 
@@ -111,13 +118,15 @@ class SinusoidalController final : public Controller {
   }
 
   void reset_wiper(double t0_s) {
-    const double e = constants_.restitution, alpha = std::tan(constants_.theta_rad);
-    const double eta = 2.0 * m_ - 1.0;
-    const double cosine =
-        (1.0 - e) / (1.0 + e) * 2.0 * alpha / (amplitude_rad_ * eta * kPi);  // (6.58)
-    const double phi_r =
-        orbit_phase("amplitude_deg", rad_to_deg(amplitude_rad_), "deg", cosine);
-    const double phi_l = phi_r + eta * kPi;
+    double phi_r = orbit_phase_right_, phi_l = orbit_phase_left_;
+    if (std::isnan(phi_r)) {
+      const double e = constants_.restitution, alpha = std::tan(constants_.theta_rad);
+      const double eta = 2.0 * m_ - 1.0;
+      const double cosine =
+          (1.0 - e) / (1.0 + e) * 2.0 * alpha / (amplitude_rad_ * eta * kPi);  // (6.58)
+      phi_r = orbit_phase("amplitude_deg", rad_to_deg(amplitude_rad_), "deg", cosine);
+      phi_l = phi_r + eta * kPi;
+    }
     const double phi0 = impact_at_t0_ ? phi_r - omega_ * t0_s : phase_;
     waves_[0] = {amplitude_rad_, phi0, std::sin(phi_r), 1.0};   // (6.62), right
     waves_[1] = {amplitude_rad_, phi0, std::sin(phi_l), -1.0};  // (6.62), left, intrinsic
@@ -148,10 +157,18 @@ void register_sinusoidal(ControllerRegistry& registry) {
        "phase offset phi0, or impact_at_t0: the orbit's impact phase at the reset time",
        {"impact_at_t0"}},
       {"phase_shift_rad", "rad", kPi, 0.0, 2.0 * kPi,
-       "square wedge: Phi* of (7.1), the left edge's phase lag"}};
+       "square wedge: Phi* of (7.1), the left edge's phase lag"},
+      {"phase_right_deg", "deg", NAN, -360.0, 360.0,
+       "Wiper: the right impact phase of another orbit (6.53); default: period-one (6.58)"},
+      {"phase_left_deg", "deg", NAN, -360.0, 360.0,
+       "Wiper: the left impact phase of another orbit (6.53); with phase_right_deg"}};
   info.create = [](const ParameterValues& values, const ReferenceSchedule&) {
     require_integer(values, "n");
     require_integer(values, "m");
+    if (std::isnan(values.number("phase_right_deg")) != std::isnan(values.number("phase_left_deg")))
+      throw ParameterError("sinusoidal.phase_right_deg", "one of the two phases",
+                           "both phase_right_deg and phase_left_deg, or neither",
+                           "an orbit has an impact phase on each arm");
     return std::make_unique<SinusoidalController>(values);
   };
   registry.add(std::move(info));

@@ -1,5 +1,7 @@
 #include "report/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,7 +19,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   const std::filesystem::path temporary = path.string() + ".partial";
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) fail(path, "open", errno);
-  const bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
+  bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
+  // On the disk before the rename: a crash after it leaves the whole file.
+  written = written && std::fflush(file) == 0 && fsync(fileno(file)) == 0;
   const int write_error = errno;
   const bool closed = std::fclose(file) == 0;  // a full disk may only show here
   if (!written || !closed) {

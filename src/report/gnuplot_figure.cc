@@ -2,6 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
 
 #include "report/atomic_file.h"
 
@@ -40,24 +44,38 @@ std::string script_for(const GnuplotFigure& figure, const std::string& terminal,
 
 void render_figure(const GnuplotFigure& figure, const std::filesystem::path& directory,
                    const std::string& stem) {
-  const std::string png = script_for(figure, "pngcairo noenhanced", stem + ".png");
-  const std::string svg = script_for(figure, "svg noenhanced", stem + ".svg");
-  // The kept script renders both, so that editing it and re-running gnuplot
-  // reproduces the pair.
-  write_file_atomically(directory / (stem + ".gp"), png + "\n" + svg);
+  const auto script = [&](const std::string& suffix) {
+    return script_for(figure, "pngcairo noenhanced", stem + ".png" + suffix) + "\n" +
+           script_for(figure, "svg noenhanced", stem + ".svg" + suffix);
+  };
+  // The kept script renders both images under their names, so that editing
+  // it and re-running gnuplot reproduces the pair; the run itself renders to
+  // temporary names and renames, so an image under its final name is whole.
+  write_file_atomically(directory / (stem + ".gp"), script(""));
+  const std::string render_script = stem + ".gp.render";
+  write_file_atomically(directory / render_script, script(".partial"));
   const std::string command = "cd " + shell_quote(directory.string()) + " && gnuplot " +
-                              shell_quote(stem + ".gp") + " 2>&1";
+                              shell_quote(render_script) + " 2>&1";
   std::FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) throw OutputError("cannot start gnuplot");
   std::string messages;
   char buffer[512];
   while (std::fgets(buffer, sizeof buffer, pipe)) messages += buffer;
   const int status = pclose(pipe);
+  std::error_code ignored;
+  std::filesystem::remove(directory / render_script, ignored);
+  const std::vector<std::string> images = {stem + ".png", stem + ".svg"};
   if (status != 0) {
+    for (const std::string& image : images) std::filesystem::remove(directory / (image + ".partial"), ignored);
     throw OutputError("gnuplot failed on " + (directory / (stem + ".gp")).string() +
                       (messages.empty() ? std::string(" (is gnuplot installed? scripts/setup.sh "
                                                       "installs it)")
                                         : ": " + messages));
+  }
+  for (const std::string& image : images) {
+    std::error_code error;
+    std::filesystem::rename(directory / (image + ".partial"), directory / image, error);
+    if (error) throw OutputError("cannot write " + (directory / image).string() + ": rename: " + error.message());
   }
 }
 

@@ -73,6 +73,7 @@ std::unique_ptr<Plant> ball(const Scenario& s) {
     config.ball_height_m = config.paddle_position_m = orbit.fixed_point.s_m;
     config.ball_velocity_mps = orbit.fixed_point.v_mps * (1.0 + s.initial.perturbation);
   } else {
+    config.t0_s = s.initial.time_s;
     config.ball_height_m = s.initial.position_m.at(0);
     config.ball_velocity_mps = s.initial.velocity_mps.at(0);
   }
@@ -87,6 +88,7 @@ std::unique_ptr<Plant> square_wedge(const Scenario& s) {
   const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
   const double c = std::sqrt(0.5);
   analytic::SquareWedgePlantConfig config;
+  config.t0_s = s.initial.time_s;
   config.g_mps2 = s.plant.g_mps2;
   config.restitution = s.plant.restitution;
   config.edge_min_m = s.plant.arm_min;
@@ -120,11 +122,12 @@ std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* 
   config.model = scenario::planar_model(s.plant);
   const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
   const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.start.t_s = s.initial.time_s;
   config.start.position = {p[0], p[1]};
   config.start.velocity = {v[0], v[1]};
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
-  config.arms = arms_start(s, 0.0, controller);
+  config.arms = arms_start(s, config.start.t_s, controller);
   return std::make_unique<analytic::PlanarPlant>(config);
 }
 
@@ -152,6 +155,7 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller*
   model.step_s = s.controller.tick_s;
   const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
   const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.t0_s = s.initial.time_s;
   config.puck.position = {p[0], p[1]};
   config.puck.velocity = {v[0], v[1]};
   config.arm_min_rad = s.plant.arm_min;

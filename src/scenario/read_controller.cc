@@ -79,8 +79,11 @@ std::map<std::string, std::string> read_builtin_parameters(const MapReader& cont
       parameters[entry.key] = entry.value.scalar;
     }
   }
+  // A parameter without a default (NaN: "not given", e.g. sinusoidal's
+  // orbit phases) stays out of the resolved scenario unless it was given.
   for (const ParameterSpec& spec : info.parameters)
-    if (!parameters.count(spec.name)) parameters[spec.name] = format_number(spec.default_value);
+    if (!parameters.count(spec.name) && !std::isnan(spec.default_value))
+      parameters[spec.name] = format_number(spec.default_value);
   try {  // the registry's own check, which the runner will repeat
     controllers::validate_parameters(info.name, info.parameters, parameters);
   } catch (const ParameterError& error) {

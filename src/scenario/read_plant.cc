@@ -86,9 +86,9 @@ void read_wedge_keys(const MapReader& plant, PlantSpec& spec) {
   if (spec.kind == PlantKind::kWiper) {
     spec.theta_rad = plant.degrees("theta_deg", {0, 90, kOpen, kOpen, "deg"}, 40.0);
     spec.pivot_separation_m = plant.number("pivot_separation_m", {0, 1, kClosed, kClosed, "m"}, 0.10);
-    // The map plant's arms are long enough for Chapter 7's orbit (0.97 m out).
-    spec.arm_length_m = plant.number("arm_length_m", {0, 5, kOpen, kClosed, "m"},
-                                     spec.backend == Backend::kMap ? 1.2 : 0.60);
+    // Long enough for the thesis's orbits: Chapter 6's impacts 0.7 m out,
+    // Chapter 7's 0.92-0.97 m (physics/physics_model.h's default too).
+    spec.arm_length_m = plant.number("arm_length_m", {0, 5, kOpen, kClosed, "m"}, 1.2);
     spec.arm_min = plant.degrees("arm_min_deg", {-90, 0, kClosed, kOpen, "deg"}, -30.0);
     spec.arm_max = plant.degrees("arm_max_deg", {0, 90, kOpen, kClosed, "deg"}, 30.0);
   } else {

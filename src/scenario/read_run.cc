@@ -38,9 +38,10 @@ void check_inside_wedge(const MapReader& throw_reader, const PlantSpec& plant,
 
 InitialCondition read_throw(const MapReader& initial, const PlantSpec& plant) {
   const MapReader thrown(initial.get("throw"), initial.key_path("throw"),
-                         {"position_m", "velocity_mps"}, initial.where());
+                         {"position_m", "velocity_mps", "time_s"}, initial.where());
   InitialCondition result;
   result.kind = InitialKind::kThrow;
+  result.time_s = thrown.number("time_s", {0, 1e6, kClosed, kClosed, "s"}, 0.0);
   if (plant.kind == PlantKind::kBall) {
     thrown.require("position_m", "the ball's height above the paddle, in [0, 100] m");
     result.position_m = {thrown.number("position_m", {0, 100, kClosed, kClosed, "m"}, 0.0)};

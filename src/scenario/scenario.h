@@ -82,6 +82,7 @@ struct InitialCondition {
   // kThrow: the object's free start. Ball: {height} and {velocity} along the
   // paddle's axis; wedges: {x, y} in the table plane (planar_model.h's frame).
   std::vector<double> position_m, velocity_mps;
+  double time_s = 0;  // the instant of the throw (the controllers' clocks start at 0)
   // kOrbit: the (n, m) orbit's fixed point (wedge_orbits.h, ball_orbits.h),
   // each state variable scaled by 1 + perturbation.
   int n = 1, m = 1;

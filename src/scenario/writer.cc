@@ -149,6 +149,7 @@ void write_initial_and_stop(YAML::Emitter& out, const Scenario& scenario) {
       out << Key << "velocity_mps" << Value;
       write_numbers(out, initial.velocity_mps);
     }
+    out << Key << "time_s" << Value << number(initial.time_s);
   } else {
     out << Key << "orbit" << Value << YAML::BeginMap << Key << "n" << Value << initial.n;
     if (!ball) out << Key << "m" << Value << initial.m;

@@ -8,37 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "run_directory_reading.h"
 #include "run_wiper.h"
 
 namespace wiper::test {
 namespace {
 
 using nlohmann::json;
-
-std::string bundled(const std::string& name) {
-  return std::string(WIPER_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
-
-struct Impact {
-  double t_s, position_m;
-  int arm;
-};
-
-// The true impacts of a run directory's impacts.csv.
-std::vector<Impact> true_impacts(const std::filesystem::path& dir) {
-  std::istringstream csv(read_text(dir / "impacts.csv"));
-  std::string line;
-  std::getline(csv, line);  // header
-  std::vector<Impact> impacts;
-  while (std::getline(csv, line)) {
-    if (line.rfind("true,", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    impacts.push_back({std::stod(cells[2]), std::stod(cells[4]), std::stoi(cells[3])});
-  }
-  return impacts;
-}
 
 json run_bundled(const std::string& name, const std::filesystem::path& dir) {
   const CommandResult result = run_wiper("run " + bundled(name) + " --json --out " + dir.string());
@@ -62,9 +38,18 @@ TEST(WiperRun, Chapter7ClosedLoopTracksThePeriodOneStretch) {
 TEST(WiperRun, OpenLoopPeriodOneSettlesOnPiOverOmega) {
   const auto dir = fresh_directory("run-open");
   const json summary = run_bundled("wiper_period_one_open_loop", dir);
-  EXPECT_EQ(summary["outcome"], "completed");
-  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), M_PI / 4.0734, 1e-5);
-  EXPECT_LT(summary["steady_flight_std_s"].get<double>(), 1e-5);
+  EXPECT_EQ(summary["outcome"], "stabilised");
+  const json& steady = summary["steady_state"];
+  EXPECT_NEAR(steady["flight_mean_s"].get<double>(), M_PI / 4.0734, 1e-5);
+  EXPECT_LT(steady["flight_std_s"].get<double>(), 1e-5);
+  // The fixed point's own figures, beside the simulated ones.
+  EXPECT_NEAR(steady["predicted_flight_s"].get<double>(), steady["flight_mean_s"].get<double>(), 1e-6);
+  for (int edge = 0; edge < 2; ++edge) {
+    EXPECT_NEAR(steady["position_mean_m"][edge].get<double>(), steady["predicted_position_m"][edge].get<double>(),
+                1e-5);
+    EXPECT_NEAR(steady["phase_mean_rad"][edge].get<double>(), steady["predicted_phase_rad"][edge].get<double>(),
+                1e-4);
+  }
   // (6.57): impacts 0.70 m from the vertex.
   EXPECT_NEAR(true_impacts(dir).back().position_m, 0.70, 0.005);
   std::filesystem::remove_all(dir);
@@ -86,7 +71,7 @@ TEST(WiperRun, DeadbeatReachesTheReferenceAtTheThirdImpact) {
 TEST(WiperRun, GammaStatRejectsAWrongRestitutionInVelocityNotInPosition) {
   const auto dir = fresh_directory("run-fig44");
   const json summary = run_bundled("ball_deadbeat_figure_4_4", dir);
-  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), 1.0, 1e-6);
+  EXPECT_NEAR(summary["steady_state"]["flight_mean_s"].get<double>(), 1.0, 1e-6);
   const auto impacts = true_impacts(dir);
   EXPECT_NEAR(impacts.back().position_m, -0.2407, 1e-3);
   std::filesystem::remove_all(dir);
@@ -95,8 +80,8 @@ TEST(WiperRun, GammaStatRejectsAWrongRestitutionInVelocityNotInPosition) {
 TEST(WiperRun, BlindMirrorLawSettlesOnTheReferenceEnergy) {
   const auto dir = fresh_directory("run-mirror");
   const json summary = run_bundled("ball_blind_mirror", dir);
-  EXPECT_EQ(summary["outcome"], "completed");
-  EXPECT_NEAR(summary["steady_flight_mean_s"].get<double>(), 1.0, 1e-6);
+  EXPECT_EQ(summary["outcome"], "stabilised");
+  EXPECT_NEAR(summary["steady_state"]["flight_mean_s"].get<double>(), 1.0, 1e-6);
   std::filesystem::remove_all(dir);
 }
 
