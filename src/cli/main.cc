@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/analytic_command.h"
+#include "cli/compare_command.h"
 #include "cli/control_command.h"
 #include "cli/run_command.h"
 #include "cli/validate_command.h"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   register_control_command(app, action);
   register_validate_command(app, action);
   register_run_command(app, action);
+  register_compare_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
