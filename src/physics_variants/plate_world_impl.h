@@ -1,0 +1,82 @@
+#pragma once
+// INTERNAL to src/physics_variants: PlateWorld's state (Bullet types via
+// PlateBulletWorld).
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "physics_variants/plate_bullet_world.h"
+#include "physics_variants/plate_world.h"
+
+namespace wiper::physics_variants {
+
+// The quadratics the plates follow from t0 (the command in force).
+struct PlateSegment {
+  double t0_s = 0;
+  ArmCommand command;
+  double position(int plate, double t_s) const;
+  double velocity(int plate, double t_s) const;
+  double acceleration(int plate) const;
+};
+
+// What the contact scan found for one plate at the end of a step.
+struct PlateContact {
+  bool pushing = false;  // a penetrating point carried an impulse in this step
+  bool near = false;     // some point lies within kReleaseGap_m
+  double min_distance_m = std::numeric_limits<double>::infinity();
+};
+
+// The world at the start of the step being taken.
+struct PlateStepStart {
+  double t_s = 0;
+  ObjectState object;
+  Eigen::Vector2d object_internal_velocity = Eigen::Vector2d::Zero();
+  std::array<ArmSample, 2> plates{};
+  // The rate change the step's external forces (gravity, the motor) give each
+  // plate, as Bullet's solver sees it before the contact.
+  std::array<double, 2> plate_external_dv{0, 0};
+};
+
+// A contact is released (the next one is a new impact) only once every point
+// is this far apart: no double count from chatter.
+inline constexpr double kReleaseGap_m = 1e-5;
+// Approach speeds below this are resting contact, not impacts.
+inline constexpr double kMinImpactSpeed_mps = 1e-3;
+
+struct PlateWorld::Impl {
+  Impl(const PlateWorldModel& model, double t0_s, const ObjectState& object,
+       const std::array<ArmSample, 2>& plates);
+
+  PlateWorldModel model_;
+  PlateBulletWorld bullet_;
+  double t0_s_;
+  long steps_ = 0;
+  Eigen::Vector2d gravity_;
+  PlateSegment current_, previous_;
+  PlateStepStart start_;
+  std::array<PlateContact, 2> contacts_{};
+  std::array<bool, 2> touching_{false, false};
+  // The object rests on plate i: the last step's contact pushed without an
+  // impact. Along that plate's axis the solver, not the free flight, set the
+  // velocity, so it is not half a step behind there.
+  std::array<bool, 2> resting_{false, false};
+
+  double time_s() const;
+  ObjectState object() const;
+  ArmSample plate(int i) const;
+  void set_object(const ObjectState& object);
+  void drive_plates();
+  void before_step();
+  void scan_contacts();
+  void step(const ArmCommand& command, double command_t0_s, std::vector<PlateImpact>& impacts);
+  // Returns false when the contact is resting rather than an impact.
+  bool handle_impact(int plate, const PlateContact& contact, std::vector<PlateImpact>& impacts);
+  // The instant the impact found at the end of this step happened, in the previous step.
+  double impact_instant(int plate, const PlateContact& contact, double approach_mps) const;
+  // The plate during the previous step (the one the impact lies in).
+  ArmSample plate_at(int plate, double t_s) const;
+  double plate_acceleration_before(int plate) const;
+};
+
+}  // namespace wiper::physics_variants
