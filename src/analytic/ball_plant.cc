@@ -122,10 +122,11 @@ PlantStatus BallPlant::advance(double t_end_s, const ArmCommand& command,
     if (map_flight) {
       const double t_impact = origin_.t_s + 2.0 * origin_.v_mps / g;
       if (t_impact > t && t_impact <= t_end_s) tau = t_impact - t;
-    } else if (gap < 0.0) {
+    } else if (gap < 0.0 && closing < 0.0) {
       tau = 0.0;  // the new command put the paddle above the ball: it strikes it now
     } else {
-      tau = first_closing_root(gap, closing, -0.5 * (g + paddle.acceleration), t_end_s - t);
+      // A gap a rounding below zero while the two separate is no impact.
+      tau = first_closing_root(std::max(gap, 0.0), closing, -0.5 * (g + paddle.acceleration), t_end_s - t);
     }
     if (std::isnan(tau)) break;
     const double t_impact = t + tau;

@@ -15,7 +15,7 @@ namespace wiper::controllers {
 struct ParameterSpec {
   std::string name;
   std::string unit;          // "" for dimensionless
-  double default_value = 0;  // used when the user gives none
+  double default_value = 0;  // used when the user gives none; NaN: none (the parameter is optional)
   double min = 0, max = 0;   // closed range
   std::string description;
   // Symbolic values accepted instead of a number (e.g. gamma_stat (4.20)); the

@@ -10,6 +10,7 @@
 #include "core/parameter_error.h"
 #include "core/units.h"
 #include "physics/physics_plant.h"
+#include "physics_variants/variant_plants.h"
 
 namespace wiper::runner {
 
@@ -135,7 +136,67 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller*
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the physics plant starts from a throw");
   physics::PhysicsPlantConfig config;
-  physics::PhysicsModel& model = config.model;
+  config.model = physics_model(s);
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.t0_s = s.initial.time_s;
+  config.puck.position = {p[0], p[1]};
+  config.puck.velocity = {v[0], v[1]};
+  config.arm_min_rad = s.plant.arm_min;
+  config.arm_max_rad = s.plant.arm_max;
+  config.arms = arms_start(s, config.t0_s, controller);
+  return std::make_unique<physics::PhysicsPlant>(config);
+}
+
+std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Controller* controller) {
+  if (s.initial.kind != InitialKind::kThrow)
+    throw ParameterError("initial", "orbit", "throw", "the square wedge starts from a throw");
+  physics_variants::SquareWedgePhysicsConfig config;
+  config.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
+  config.step_s = s.controller.tick_s;
+  config.table.incline_rad = s.plant.incline_rad;
+  config.table.g_mps2 = s.plant.gravity_mps2;
+  config.puck.radius_m = s.plant.puck_radius_m;
+  config.puck.mass_kg = s.plant.puck_mass_kg;
+  config.puck.thickness_m = s.plant.puck_thickness_m;
+  config.edge.mass_kg = s.plant.arm_mass_kg;
+  config.contact.restitution = s.plant.restitution;
+  config.contact.friction = s.plant.friction;
+  config.t0_s = s.initial.time_s;
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  config.puck_position_m = {p[0], p[1]};
+  config.puck_velocity_mps = {v[0], v[1]};
+  config.edge_min_m = s.plant.arm_min;
+  config.edge_max_m = s.plant.arm_max;
+  config.edges = arms_start(s, config.t0_s, controller);
+  return physics_variants::make_square_wedge_physics_plant(config);
+}
+
+// The throw's height is the ball's lowest point above the paddle's rest, as
+// for the analytic point ball: the centre is a radius higher.
+std::unique_ptr<Plant> ball_physics(const Scenario& s, controllers::Controller* controller) {
+  if (s.initial.kind != InitialKind::kThrow)
+    throw ParameterError("initial", "orbit", "throw", "the physics ball starts from a throw");
+  physics_variants::BallPhysicsConfig config;
+  config.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
+  config.step_s = s.controller.tick_s;
+  config.g_mps2 = s.plant.g_mps2;
+  config.paddle.mass_kg = s.plant.arm_mass_kg;
+  config.restitution = s.plant.restitution;
+  config.t0_s = s.initial.time_s;
+  config.ball_height_m = s.initial.position_m.at(0) + config.ball.radius_m;
+  config.ball_velocity_mps = s.initial.velocity_mps.at(0);
+  config.paddle_min_m = s.plant.arm_min;
+  config.paddle_max_m = s.plant.arm_max;
+  config.paddle_start = arms_start(s, config.t0_s, controller)[0];
+  return physics_variants::make_ball_physics_plant(config);
+}
+
+}  // namespace
+
+physics::PhysicsModel physics_model(const Scenario& s) {
+  physics::PhysicsModel model;
   model.theta_rad = s.plant.theta_rad;
   model.pivot_separation_m = s.plant.pivot_separation_m;
   model.table.incline_rad = s.plant.incline_rad;
@@ -153,23 +214,16 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller*
   model.motor.speed_limit_radps = s.motors.speed_limit_radps;
   model.motor.rotor_inertia_kgm2 = s.motors.rotor_inertia_kgm2;
   model.step_s = s.controller.tick_s;
-  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
-  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
-  config.t0_s = s.initial.time_s;
-  config.puck.position = {p[0], p[1]};
-  config.puck.velocity = {v[0], v[1]};
-  config.arm_min_rad = s.plant.arm_min;
-  config.arm_max_rad = s.plant.arm_max;
-  config.arms = arms_start(s, config.t0_s, controller);
-  return std::make_unique<physics::PhysicsPlant>(config);
+  model.validate();
+  return model;
 }
-
-}  // namespace
 
 std::unique_ptr<Plant> build_plant(const Scenario& s, controllers::Controller* first_command_from) {
   switch (s.plant.kind) {
-    case PlantKind::kBall: return ball(s);
-    case PlantKind::kSquareWedge: return square_wedge(s);
+    case PlantKind::kBall:
+      return s.plant.backend == Backend::kPhysics ? ball_physics(s, first_command_from) : ball(s);
+    case PlantKind::kSquareWedge:
+      return s.plant.backend == Backend::kPhysics ? square_wedge_physics(s, first_command_from) : square_wedge(s);
     case PlantKind::kWiper:
       if (s.plant.backend == Backend::kPhysics) return wiper_physics(s, first_command_from);
       if (s.plant.backend == Backend::kExactPlanar) return wiper_planar(s, first_command_from);

@@ -6,6 +6,7 @@
 
 #include "controllers/controller.h"
 #include "core/plant.h"
+#include "physics/physics_model.h"
 #include "scenario/scenario.h"
 
 namespace wiper::runner {
@@ -16,6 +17,10 @@ namespace wiper::runner {
 // where its first command puts them, at its rate (else a real servo spends its
 // first second catching up, docs/physics.md); the controller is reset for that
 // and must be reset again before the run (run_closed_loop does).
+// The Bullet model of a Wiper scenario on the physics backend: geometry,
+// materials, motors, the step at the control period. Validated.
+physics::PhysicsModel physics_model(const scenario::Scenario& scenario);
+
 std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario,
                                    controllers::Controller* first_command_from = nullptr);
 

@@ -35,8 +35,8 @@ std::string read_name(const MapReader& root, std::string fallback) {
 bool backend_available(PlantKind kind, Backend backend) {
   switch (kind) {
     case PlantKind::kWiper: return true;  // map, exact-planar and physics
-    case PlantKind::kSquareWedge: return backend == Backend::kExact;
-    case PlantKind::kBall: return backend == Backend::kExact || backend == Backend::kMap;
+    case PlantKind::kSquareWedge: return backend == Backend::kExact || backend == Backend::kPhysics;
+    case PlantKind::kBall: return backend != Backend::kExactPlanar;
   }
   return false;
 }
@@ -108,7 +108,7 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
     throw ScenarioError(backend ? backend->where : tree.where, "plant.backend",
                         std::string(to_string(plant.backend)) + " is not available yet for the " +
                             to_string(plant.kind) + " plant",
-                        "a backend that runs now: map, exact-planar or physics (wiper), exact (square-wedge), exact or map (ball)");
+                        "a backend that runs now: map, exact-planar or physics (wiper), exact or physics (square-wedge), exact, map or physics (ball)");
   }
   const auto& write = scenario.output.write;
   if (std::find(write.begin(), write.end(), OutputItem::kVideo) != write.end()) {

@@ -28,8 +28,7 @@ std::vector<std::string> foreign_keys(PlantKind kind) {
       return {"theta_deg", "pivot_separation_m", "arm_length_m", "arm_min_deg", "arm_max_deg"};
     case PlantKind::kBall:
       return {"theta_deg", "incline_deg", "friction", "pivot_separation_m", "arm_length_m",
-              "puck_radius_m", "puck_mass_kg", "arm_min_deg", "arm_max_deg", "physics_mode",
-              "arm_mass_kg", "puck_thickness_m"};
+              "puck_radius_m", "puck_mass_kg", "arm_min_deg", "arm_max_deg", "puck_thickness_m"};
   }
   return {};
 }
@@ -38,7 +37,7 @@ std::vector<std::string> backends_of(PlantKind kind) {
   switch (kind) {
     case PlantKind::kWiper: return {"physics", "exact-planar", "map"};
     case PlantKind::kSquareWedge: return {"physics", "exact", "map"};
-    case PlantKind::kBall: return {"exact", "map"};
+    case PlantKind::kBall: return {"physics", "exact", "map"};
   }
   return {};
 }
@@ -62,6 +61,17 @@ Backend read_backend(const MapReader& plant, PlantKind kind, const std::string& 
   return backend_from(name);
 }
 
+// The rigid-body simulation's own keys: meaningless for the analytic backends.
+void read_physics_keys(const MapReader& plant, PlantSpec& spec) {
+  if (spec.backend == Backend::kPhysics) {
+    spec.ideal_physics = plant.choice("physics_mode", {"full", "ideal"}, std::string("full")) == "ideal";
+    spec.arm_mass_kg = plant.number("arm_mass_kg", {0, 100, kOpen, kClosed, "kg"}, 1.0);
+  } else {
+    for (const char* key : {"physics_mode", "arm_mass_kg"})
+      plant.refuse(key, "applies only to the physics backend", "backend: physics, or no " + std::string(key));
+  }
+}
+
 void read_wedge_keys(const MapReader& plant, PlantSpec& spec) {
   spec.incline_rad = plant.degrees("incline_deg", {0, 90, kOpen, kClosed, "deg"}, kDefaultIncline_deg);
   spec.g_mps2 = table_gravity(spec.incline_rad, spec.gravity_mps2);
@@ -74,15 +84,11 @@ void read_wedge_keys(const MapReader& plant, PlantSpec& spec) {
     plant.fail("puck_radius_m", "a point puck (0 m) in the physics backend",
                "a radius in (0, 0.2] m (only the maps and exact models take a point puck)");
   spec.puck_mass_kg = plant.number("puck_mass_kg", {0, 10, kOpen, kClosed, "kg"}, 0.05);
-  // The rigid-body simulation's own keys: meaningless for the analytic backends.
-  if (physics) {
-    spec.ideal_physics = plant.choice("physics_mode", {"full", "ideal"}, std::string("full")) == "ideal";
-    spec.arm_mass_kg = plant.number("arm_mass_kg", {0, 100, kOpen, kClosed, "kg"}, 1.0);
+  read_physics_keys(plant, spec);
+  if (physics)
     spec.puck_thickness_m = plant.number("puck_thickness_m", {0, 0.2, kOpen, kClosed, "m"}, 0.01);
-  } else {
-    for (const char* key : {"physics_mode", "arm_mass_kg", "puck_thickness_m"})
-      plant.refuse(key, "applies only to the physics backend", "backend: physics, or no " + std::string(key));
-  }
+  else
+    plant.refuse("puck_thickness_m", "applies only to the physics backend", "backend: physics, or no puck_thickness_m");
   if (spec.kind == PlantKind::kWiper) {
     spec.theta_rad = plant.degrees("theta_deg", {0, 90, kOpen, kOpen, "deg"}, 40.0);
     spec.pivot_separation_m = plant.number("pivot_separation_m", {0, 1, kClosed, kClosed, "m"}, 0.10);
@@ -124,6 +130,7 @@ PlantSpec read_plant(const MapReader& root) {
   spec.restitution = plant.number("restitution", {0, 1, kClosed, kClosed, ""}, 0.7);
   if (spec.kind == PlantKind::kBall) {
     spec.g_mps2 = spec.gravity_mps2;
+    read_physics_keys(plant, spec);
   } else {
     read_wedge_keys(plant, spec);
   }

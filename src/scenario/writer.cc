@@ -64,7 +64,7 @@ void write_plant(YAML::Emitter& out, const PlantSpec& plant) {
   if (plant.backend == Backend::kPhysics) {
     out << Key << "physics_mode" << Value << (plant.ideal_physics ? "ideal" : "full");
     out << Key << "arm_mass_kg" << Value << number(plant.arm_mass_kg);
-    out << Key << "puck_thickness_m" << Value << number(plant.puck_thickness_m);
+    if (!ball) out << Key << "puck_thickness_m" << Value << number(plant.puck_thickness_m);
   }
   if (wiper) {
     out << Key << "arm_min_deg" << Value << degrees_text(plant.arm_min);

@@ -2,6 +2,8 @@
 // the parameter, the value and what is allowed.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 
 #include "controllers/registry.h"
@@ -39,6 +41,7 @@ TEST(BallParameters, EveryBuiltInIsRegisteredWithUnitsAndEquations) {
     ASSERT_NE(info, nullptr) << name;
     EXPECT_NE(info->summary.find('('), std::string::npos) << name << ": no equation in the summary";
     for (const ParameterSpec& p : info->parameters) {
+      if (std::isnan(p.default_value)) continue;  // an optional parameter: no default to check
       EXPECT_LE(p.min, p.default_value) << name << "." << p.name;
       EXPECT_GE(p.max, p.default_value) << name << "." << p.name;
       EXPECT_FALSE(p.description.empty()) << name << "." << p.name;

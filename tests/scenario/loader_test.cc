@@ -121,7 +121,7 @@ TEST(ScenarioLoader, RoundTripKeepsOddAnglesAndOverriddenValuesBitForBit) {
   EXPECT_EQ(degrees_text(deg_to_rad(15.0)), "15");
 }
 
-TEST(ScenarioLoader, PhysicsRunsForWiperOnly) {
+TEST(ScenarioLoader, PhysicsRunsForEveryPlant) {
   const Scenario physics = load("valid/wiper_physics.yaml");
   EXPECT_EQ(physics.plant.backend, Backend::kPhysics);
   EXPECT_EQ(physics.motors.servo_gain_per_s, 150.0);
@@ -133,9 +133,10 @@ TEST(ScenarioLoader, PhysicsRunsForWiperOnly) {
   EXPECT_NE(video.find("output.write: video is not available yet"), std::string::npos) << video;
   EXPECT_EQ(refusal("valid/wiper_physics.yaml", {{"output.write=[impacts, summary]"}, true}), "accepted");
   EXPECT_EQ(refusal("valid/wiper_period_one.yaml", {{}, true}), "accepted");
-  const std::string ball = refusal("valid/ball_deadbeat.yaml", {{"plant.backend=physics"}, true});
-  EXPECT_NE(ball.find("plant.backend: 'physics' does not apply to the ball plant"), std::string::npos)
-      << ball;
+  EXPECT_EQ(refusal("valid/ball_deadbeat.yaml", {{"plant.backend=physics"}, true}), "accepted");
+  const std::string planar_ball = refusal("valid/ball_deadbeat.yaml", {{"plant.backend=exact-planar"}, true});
+  EXPECT_NE(planar_ball.find("plant.backend: 'exact-planar' does not apply to the ball plant"), std::string::npos)
+      << planar_ball;
 }
 
 TEST(ScenarioLoader, PluginPathsAreResolvedAndLoadedOnlyWhenRunnabilityIsChecked) {

@@ -6,36 +6,13 @@
 #include "analytic/planar_projection.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
+#include "runner/plant_builder.h"
 
 namespace wiper::compare {
 
 namespace {
 
 using scenario::Scenario;
-
-physics::PhysicsModel physics_model_of(const Scenario& s) {
-  physics::PhysicsModel model;
-  model.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
-  model.theta_rad = s.plant.theta_rad;
-  model.pivot_separation_m = s.plant.pivot_separation_m;
-  model.table.incline_rad = s.plant.incline_rad;
-  model.table.g_mps2 = s.plant.gravity_mps2;
-  model.puck.radius_m = s.plant.puck_radius_m;
-  model.puck.mass_kg = s.plant.puck_mass_kg;
-  model.puck.thickness_m = s.plant.puck_thickness_m;
-  model.arm.length_m = s.plant.arm_length_m;
-  model.arm.mass_kg = s.plant.arm_mass_kg;
-  model.contact.restitution = s.plant.restitution;
-  model.contact.friction = s.plant.friction;
-  model.motor.servo_gain_per_s = s.motors.servo_gain_per_s;
-  model.motor.torque_limit_Nm = s.motors.torque_limit_nm;
-  model.motor.speed_limit_radps = s.motors.speed_limit_radps;
-  model.motor.rotor_inertia_kgm2 = s.motors.rotor_inertia_kgm2;
-  // The physics steps at the control period, so that every tick is whole steps.
-  model.step_s = s.controller.tick_s;
-  model.validate();
-  return model;
-}
 
 // The sinusoid's arm motions in the physics' time (controllers/sinusoidal.cc):
 // right A (sin(w t + phi0) - sin phi_r), left -A (sin(w t + phi0) - sin phi_l).
@@ -140,7 +117,7 @@ CompareSetup compare_setup(const Scenario& s) {
                          "physics, for the wiper plant", "compare runs the physics plant against the analytic models");
   CompareSetup setup;
   setup.name = s.name;
-  setup.plant.model = physics_model_of(s);
+  setup.plant.model = runner::physics_model(s);
   setup.plant.t0_s = 0.0;
   setup.plant.arm_min_rad = s.plant.arm_min;
   setup.plant.arm_max_rad = s.plant.arm_max;
