@@ -41,10 +41,10 @@ TEST(BallParameters, EveryBuiltInIsRegisteredWithUnitsAndEquations) {
     ASSERT_NE(info, nullptr) << name;
     EXPECT_NE(info->summary.find('('), std::string::npos) << name << ": no equation in the summary";
     for (const ParameterSpec& p : info->parameters) {
+      EXPECT_FALSE(p.description.empty()) << name << "." << p.name;
       if (std::isnan(p.default_value)) continue;  // an optional parameter: no default to check
       EXPECT_LE(p.min, p.default_value) << name << "." << p.name;
       EXPECT_GE(p.max, p.default_value) << name << "." << p.name;
-      EXPECT_FALSE(p.description.empty()) << name << "." << p.name;
     }
   }
   EXPECT_EQ(refusal(make("sinusoidal", {}), PlantKind::kWiper), "");
