@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "analytic/ball_orbits.h"
+#include "analytic/planar_model.h"
+#include "analytic/planar_projection.h"
 #include "analytic/plants.h"
 #include "analytic/wedge_orbits.h"
 #include "core/parameter_error.h"
@@ -40,24 +42,59 @@ std::vector<double> pair_of(const std::vector<double>& values, const std::string
   return values;
 }
 
+// The (n, m) orbit's right impact state under the controller's sinusoid
+// (wedge_orbits.h), each variable scaled by 1 + perturbation.
+analytic::SinusoidalOrbit scenario_orbit(const Scenario& s) {
+  return analytic::sinusoidal_orbit(scenario::wedge_model(s.plant), analytic::Actuation::kRotational,
+                                    {s.initial.n, s.initial.m}, deg_to_rad(controller_number(s, "amplitude_deg")),
+                                    controller_number(s, "omega_radps"));
+}
+
+analytic::WedgeMapState orbit_impact_state(const analytic::SinusoidalOrbit& orbit, double perturbation) {
+  analytic::WedgeMapState state = analytic::orbit_state_right(orbit);
+  state.Vn *= 1.0 + perturbation;
+  state.R *= 1.0 + perturbation;
+  return state;
+}
+
+// The puck one tick after the orbit's right impact, in the planar model: the
+// map state placed on the arm where the sinusoid (6.62) has it then
+// (planar_projection.h), flown ballistically (5.1) off it, so that the
+// physics starts in free flight.
+analytic::PlanarState planar_orbit_start(const Scenario& s) {
+  const analytic::SinusoidalOrbit orbit = scenario_orbit(s);
+  const analytic::WedgeMapState impact = orbit_impact_state(orbit, s.initial.perturbation);
+  const double A = orbit.amplitude, w = orbit.kinematics.omega_radps;
+  const analytic::SinusoidalMotion right(A, w, 0.0, -A * std::sin(orbit.phase_right_rad));
+  const analytic::SinusoidalMotion left(-A, w, 0.0, A * std::sin(orbit.phase_left_rad));
+  const analytic::PlanarModel model = scenario::planar_model(s.plant);
+  const analytic::PlanarState on_arm = analytic::to_planar_state(model.geometry, {&right, &left}, impact);
+  return analytic::ballistic(model, on_arm, impact.t_s + s.controller.tick_s);
+}
+
 std::unique_ptr<Plant> wiper_map(const Scenario& s) {
   if (s.initial.kind != InitialKind::kOrbit)
     throw ParameterError("initial", "throw", "orbit",
                          "the rotational map starts from an impact state; throw the puck on exact-planar or physics");
-  const analytic::WedgeModel model = scenario::wedge_model(s.plant);
-  const analytic::SinusoidalOrbit orbit = analytic::sinusoidal_orbit(
-      model, analytic::Actuation::kRotational, {s.initial.n, s.initial.m},
-      deg_to_rad(controller_number(s, "amplitude_deg")), controller_number(s, "omega_radps"));
   analytic::WiperMapPlantConfig config;
-  config.model = model;
+  config.model = scenario::wedge_model(s.plant);
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
   config.arm_length_m = s.plant.arm_length_m;
-  config.start = analytic::orbit_state_right(orbit);
-  const double scale = 1.0 + s.initial.perturbation;
-  config.start.Vn *= scale;
-  config.start.R *= scale;
+  config.start = orbit_impact_state(scenario_orbit(s), s.initial.perturbation);
   return std::make_unique<analytic::WiperMapPlant>(config);
+}
+
+// A Wiper start in the plane: the throw, or just after the orbit's impact.
+analytic::PlanarState planar_start(const Scenario& s) {
+  if (s.initial.kind == InitialKind::kOrbit) return planar_orbit_start(s);
+  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
+  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
+  analytic::PlanarState start;
+  start.t_s = s.initial.time_s;
+  start.position = {p[0], p[1]};
+  start.velocity = {v[0], v[1]};
+  return start;
 }
 
 std::unique_ptr<Plant> ball(const Scenario& s) {
@@ -117,15 +154,10 @@ std::array<ArmSample, 2> arms_start(const Scenario& s, double t0_s, controllers:
 }
 
 std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* controller) {
-  if (s.initial.kind != InitialKind::kThrow)
-    throw ParameterError("initial", "orbit", "throw", "the exact planar model starts from a throw");
   analytic::PlanarPlantConfig config;
   config.model = scenario::planar_model(s.plant);
-  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
-  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
-  config.start.t_s = s.initial.time_s;
-  config.start.position = {p[0], p[1]};
-  config.start.velocity = {v[0], v[1]};
+  config.start = planar_start(s);
+  config.start.last_edge.reset();
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
   config.arms = arms_start(s, config.start.t_s, controller);
@@ -133,15 +165,12 @@ std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* 
 }
 
 std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller* controller) {
-  if (s.initial.kind != InitialKind::kThrow)
-    throw ParameterError("initial", "orbit", "throw", "the physics plant starts from a throw");
   physics::PhysicsPlantConfig config;
   config.model = physics_model(s);
-  const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
-  const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
-  config.t0_s = s.initial.time_s;
-  config.puck.position = {p[0], p[1]};
-  config.puck.velocity = {v[0], v[1]};
+  const analytic::PlanarState start = planar_start(s);
+  config.t0_s = start.t_s;
+  config.puck.position = start.position;
+  config.puck.velocity = start.velocity;
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
   config.arms = arms_start(s, config.t0_s, controller);
