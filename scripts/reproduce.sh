@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# One command per thesis figure: the analytic reproduction and what the
+# physics plant gives at the same point (docs/reproductions.md).
+#
+#   scripts/reproduce.sh FIGURE [OUT_DIR]    FIGURE: 4.3 4.4 4.5 6.5 6.6 6.8 7.1 or all
+#
+# Each figure's outputs (run directories, CSV, PNG, SVG) go to OUT_DIR/FIGURE
+# (default out/reproduce). The physics sweeps of 6.5 and 6.8 take minutes;
+# everything else takes seconds.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+wiper=${WIPER:-$root/build/wiper}
+figure=${1:?usage: $0 FIGURE [OUT_DIR]  (4.3 4.4 4.5 6.5 6.6 6.8 7.1 all)}
+out=${2:-out/reproduce}
+scenarios=$root/scenarios
+
+# A run that ends with a lost puck (exit 3) is a result, not a failure.
+run() { "$wiper" run "$@" || [ $? -eq 3 ]; }
+
+reproduce() {
+  local dir=$out/$1
+  mkdir -p "$dir"
+  case $1 in
+    4.3)  # Proposition 1: deadbeat from the third measured impact; the reference change at 7.
+      run "$scenarios/ball_deadbeat_figure_4_3.yaml" --out "$dir/exact"
+      run "$scenarios/ball_deadbeat_figure_4_3.yaml" --set plant.backend=physics --out "$dir/physics" ;;
+    4.4)  # gamma_stat with e believed 0.7, truly 0.5.
+      run "$scenarios/ball_deadbeat_figure_4_4.yaml" --out "$dir/exact"
+      run "$scenarios/ball_deadbeat_figure_4_4.yaml" --set plant.backend=physics --out "$dir/physics" ;;
+    4.5)  # blind laws under impact-time noise (analytic ball).
+      "$wiper" control figure 4.5 --out "$dir" ;;
+    6.5)  # the period-one stability regions, and the sinusoid on the physics plant.
+      "$wiper" analytic region 6.5a --out "$dir/analytic-6.5a"
+      "$wiper" analytic region 6.5b --out "$dir/analytic-6.5b"
+      run "$scenarios/wiper_period_one_physics.yaml" --out "$dir/physics-period-one"
+      if [ -f "$root/sweeps/figure_6_5_physics.yaml" ]; then
+        "$wiper" sweep "$root/sweeps/figure_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
+      fi ;;
+    6.6)  # the square wedge's regions over e.
+      "$wiper" analytic region 6.6 --out "$dir/analytic" ;;
+    6.8)  # the (2, 1) period-two at the lab's point, on the map and on the physics.
+      "$wiper" analytic region 6.8 --out "$dir/analytic"
+      run "$scenarios/wiper_period_two_open_loop.yaml" --out "$dir/map"
+      # The machine's geometry (pivots 10 cm apart, a 3 cm puck) and the lever-exact one
+      # (d = 2 r cos theta, where the map's lever arm is the disc's).
+      run "$scenarios/wiper_period_two_open_loop.yaml" --set plant.backend=physics --set plant.physics_mode=ideal \
+        --out "$dir/physics-ideal-d10cm"
+      run "$scenarios/wiper_period_two_open_loop.yaml" --set plant.backend=physics --set plant.physics_mode=ideal \
+        --set plant.pivot_separation_m=0.04388 --out "$dir/physics-ideal-lever-exact"
+      for friction in 0 0.3; do
+        run "$scenarios/wiper_period_two_open_loop.yaml" --set plant.backend=physics --set plant.pivot_separation_m=0.04388 \
+          --set plant.arm_mass_kg=100 --set motors.torque_limit_nm=1000 --set plant.friction=$friction \
+          --set 'output.write=[impacts,trajectory,summary,figures]' --out "$dir/physics-full-friction-$friction"
+      done ;;
+    7.1)  # Chapter 7's closed loop: on the map, and on the physics with e believed right.
+      "$wiper" control figure 7.1 --out "$dir/map-figure"
+      run "$scenarios/wiper_chapter7_closed_loop.yaml" --set plant.backend=physics --set plant.arm_mass_kg=4 \
+        --set motors.torque_limit_nm=20 --out "$dir/physics-e-believed-0.7"
+      # 4 kg arms recoil: the realised e is 0.663, the estimate the observer needs.
+      run "$scenarios/wiper_chapter7_closed_loop.yaml" --set plant.backend=physics --set plant.arm_mass_kg=4 \
+        --set motors.torque_limit_nm=20 --set controller.restitution_estimate=0.663 --out "$dir/physics-e-believed-0.663" ;;
+    *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 all)" >&2; exit 2 ;;
+  esac
+  echo "figure $1: $dir"
+}
+
+if [ "$figure" = all ]; then
+  for f in 4.3 4.4 4.5 6.5 6.6 6.8 7.1; do reproduce "$f"; done
+else
+  reproduce "$figure"
+fi
