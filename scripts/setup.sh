@@ -12,7 +12,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox parallel
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
 

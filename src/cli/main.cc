@@ -10,6 +10,7 @@
 #include "cli/compare_command.h"
 #include "cli/control_command.h"
 #include "cli/run_command.h"
+#include "cli/sweep_command.h"
 #include "cli/validate_command.h"
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   register_control_command(app, action);
   register_validate_command(app, action);
   register_run_command(app, action);
+  register_sweep_command(app, action);
   register_compare_command(app, action);
   try {
     app.parse(argc, argv);

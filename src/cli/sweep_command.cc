@@ -1,0 +1,156 @@
+#include "cli/sweep_command.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/sweep/cell_plan.h"
+#include "analysis/sweep/shard.h"
+#include "analysis/sweep/sweep_merge.h"
+#include "analysis/sweep/sweep_run.h"
+#include "analysis/sweep/sweep_spec.h"
+#include "cli/exit_codes.h"
+#include "core/parameter_error.h"
+#include "report/progress_bar.h"
+#include "report/text_table.h"
+#include "scenario/writer.h"
+
+namespace wiper::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct SweepRequest {
+  fs::path sweep_file;
+  fs::path out_dir;
+  int jobs = 0;  // 0: one per core
+  std::string shard = "1/1";
+  std::vector<fs::path> from;  // merge: further cell directories
+  int show_cell = -1;
+  bool skip_plot = false;
+  bool json = false;
+};
+
+fs::path output_directory(const SweepRequest& request, const sweep::SweepSpec& spec) {
+  return request.out_dir.empty() ? fs::path(spec.output_directory) : request.out_dir;
+}
+
+std::string merge_text(const sweep::MergeReport& merged, const fs::path& dir) {
+  std::string text = "merged ";
+  text.append(std::to_string(merged.finished)).append(" of ").append(std::to_string(merged.cells));
+  text.append(" cells into ").append((dir / "sweep.csv").string()).append("\n");
+  if (merged.summary.contains("map") && merged.summary["map"].contains("agreement")) {
+    const json& a = merged.summary["map"]["agreement"];
+    text.append("agreement with the analytic region: ").append(std::to_string(a["agree"].get<int>()));
+    text.append(" of ").append(std::to_string(a["compared"].get<int>())).append(" cells (");
+    text.append(report::fixed_digits(100.0 * a["fraction"].get<double>(), 3)).append(" %)\n");
+    for (const auto& [kind, count] : a["disagreements_by_kind"].items())
+      text.append("  ").append(std::to_string(count.get<int>())).append(" ").append(kind).append("\n");
+  }
+  if (!merged.missing.empty()) {
+    text.append("missing ").append(std::to_string(merged.missing.size())).append(" cells, the first ");
+    text.append(std::to_string(merged.missing.front())).append(": run the sweep (or its shards) again\n");
+  }
+  return text;
+}
+
+int merge(const SweepRequest& request) {
+  const sweep::SweepSpec spec = sweep::load_sweep(request.sweep_file);
+  const auto plan = sweep::plan_cells(spec);
+  const fs::path dir = output_directory(request, spec);
+  const sweep::MergeReport merged = sweep::merge_sweep(spec, plan, request.from, dir, !request.skip_plot);
+  std::cout << (request.json ? merged.summary.dump(2) + "\n" : merge_text(merged, dir));
+  return merged.missing.empty() ? kExitOk : kExitFailure;
+}
+
+int show(const SweepRequest& request, const std::vector<sweep::PlannedCell>& plan) {
+  if (request.show_cell >= static_cast<int>(plan.size()))
+    throw ParameterError("--cell", std::to_string(request.show_cell),
+                         "[0, " + std::to_string(plan.size() - 1) + "]");
+  const sweep::PlannedCell& cell = plan[static_cast<std::size_t>(request.show_cell)];
+  std::cout << "# cell " << cell.index << " (hash " << cell.hash << ")"
+            << (cell.refusal.empty() ? "" : "; refused: " + cell.refusal) << "\n"
+            << scenario::to_yaml(cell.scenario);
+  return kExitOk;
+}
+
+int sweep_run(const SweepRequest& request) {
+  const sweep::SweepSpec spec = sweep::load_sweep(request.sweep_file);
+  const sweep::Shard shard = sweep::parse_shard(request.shard);
+  const auto plan = sweep::plan_cells(spec);
+  if (request.show_cell >= 0) return show(request, plan);
+  const int jobs = request.jobs > 0 ? request.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  sweep::SweepRunOptions options;
+  options.out_dir = output_directory(request, spec);
+  options.jobs = jobs;
+  options.shard = shard;
+  options.progress_bar = report::ProgressBar::stderr_is_terminal();
+  const sweep::SweepRunStats stats = sweep::run_sweep(plan, options);
+  json report = {{"sweep", spec.name},        {"cells", stats.cells},
+                 {"shard", shard.text()},     {"in_shard", stats.in_shard},
+                 {"already_done", stats.already_done}, {"ran", stats.ran},
+                 {"crashed", stats.crashed},  {"unfinished", stats.unfinished},
+                 {"jobs", jobs},              {"wall_s", stats.wall_s},
+                 {"cells_per_s", stats.cells_per_s()}};
+  std::string text = "sweep " + spec.name + ": ";
+  text.append(std::to_string(stats.cells)).append(" cells");
+  if (!shard.whole()) text.append(", shard ").append(shard.text()).append(" has ").append(std::to_string(stats.in_shard));
+  text.append("; ").append(std::to_string(stats.already_done)).append(" already finished, ran ");
+  text.append(std::to_string(stats.ran)).append(" in ").append(report::fixed_digits(stats.wall_s, 3)).append(" s (");
+  text.append(report::fixed_digits(stats.cells_per_s(), 3)).append(" cells/s, ").append(std::to_string(jobs));
+  text.append(jobs == 1 ? " job)\n" : " jobs)\n");
+  if (stats.crashed) text.append(std::to_string(stats.crashed)).append(" cells crashed (recorded as crashed)\n");
+  if (stats.unfinished) text.append(std::to_string(stats.unfinished)).append(" cells did not finish: run again\n");
+  int code = stats.unfinished ? kExitFailure : kExitOk;
+  if (shard.whole()) {
+    const sweep::MergeReport merged = sweep::merge_sweep(spec, plan, {}, options.out_dir, !request.skip_plot);
+    report["merge"] = merged.summary;
+    text.append(merge_text(merged, options.out_dir));
+    if (!merged.missing.empty()) code = kExitFailure;
+  } else {
+    text.append("merge the shards with: wiper sweep merge ").append(request.sweep_file.string());
+    text.append(" --out ").append(options.out_dir.string()).append("\n");
+  }
+  std::cout << (request.json ? report.dump(2) + "\n" : text);
+  return code;
+}
+
+}  // namespace
+
+void register_sweep_command(CLI::App& parent, std::function<int()>& action) {
+  auto request = std::make_shared<SweepRequest>();
+  CLI::App* command = parent.add_subcommand(
+      "sweep", "Run a grid or list of scenario variants (a sweep file) into a stability map");
+  command->add_option("sweep", request->sweep_file, "a sweep file (docs/sweeps.md)")->check(CLI::ExistingFile);
+  command->add_option("--out", request->out_dir, "the sweep's directory (default: the file's output.directory)");
+  command->add_option("--jobs,-j", request->jobs, "processes at once (default: one per core)")
+      ->check(CLI::Range(1, 1024));
+  command->add_option("--shard", request->shard, "run only shard I of N (1-based): cells with index % N == I - 1");
+  command->add_option("--cell", request->show_cell, "print cell I's resolved scenario instead of running")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--no-plot", request->skip_plot, "write the CSV and JSON only");
+  command->add_flag("--json", request->json, "print machine-readable JSON");
+
+  auto merge_request = std::make_shared<SweepRequest>();
+  CLI::App* merge_command = command->add_subcommand("merge", "Merge the finished cells of a (sharded) sweep");
+  merge_command->add_option("sweep", merge_request->sweep_file, "the sweep file")->required()->check(CLI::ExistingFile);
+  merge_command->add_option("--out", merge_request->out_dir, "the sweep's directory (default: output.directory)");
+  merge_command->add_option("--from", merge_request->from, "further directories holding cells/ (shards run elsewhere)")
+      ->check(CLI::ExistingDirectory);
+  merge_command->add_flag("--no-plot", merge_request->skip_plot, "write the CSV and JSON only");
+  merge_command->add_flag("--json", merge_request->json, "print machine-readable JSON");
+  merge_command->callback([&action, merge_request] { action = [merge_request] { return merge(*merge_request); }; });
+
+  command->callback([&action, request, command] {
+    if (command->got_subcommand("merge")) return;
+    if (request->sweep_file.empty()) throw CLI::RequiredError("sweep");
+    action = [request] { return sweep_run(*request); };
+  });
+}
+
+}  // namespace wiper::cli
