@@ -68,7 +68,18 @@ PlantStatus WiperMapPlant::advance(double t_end_s, const ArmCommand& command,
   const QuadraticMotion left(t0, command.arms[1].position, command.arms[1].velocity,
                              command.arms[1].acceleration);
   const EdgeMotions motions{&right, &left};
+  // Flights shrinking toward zero (the puck settling into the vertex, a Zeno
+  // sequence) would never leave this loop: that many impacts in one tick is
+  // the puck at rest between the arms, and the map's domain ends there.
+  constexpr int kMaxImpactsPerTick = 100;
+  int impacts_this_tick = 0;
   while (next_impact_s_ <= t_end_s) {
+    if (++impacts_this_tick > kMaxImpactsPerTick) {
+      lost_reason_ = "the puck chattered to rest between the arms (more than " +
+                     std::to_string(kMaxImpactsPerTick) + " impacts within one tick at t = " +
+                     std::to_string(t0) + " s)";
+      break;
+    }
     const MapStep step = step_rotational_map(config_.model, motions, state_);
     const MotionSample arm = motions.of(step.next.edge).at(step.next.t_s);
     const WedgeFlight flight = wedge_flight(config_.model, state_.Vr, state_.Vn, state_.R);

@@ -16,7 +16,9 @@ namespace {
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
-  const std::filesystem::path temporary = path.string() + ".partial";
+  // Unique per process, so that two writers of the same file (concurrent
+  // shard merges) never share a temporary; the last rename wins, whole.
+  const std::filesystem::path temporary = path.string() + ".partial." + std::to_string(getpid());
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) fail(path, "open", errno);
   bool written = std::fwrite(content.data(), 1, content.size(), file) == content.size();

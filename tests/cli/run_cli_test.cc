@@ -111,6 +111,21 @@ TEST(WiperRun, SameScenarioSameBytes) {
   std::filesystem::remove_all(second);
 }
 
+// theta = 20 deg, A = 9 deg, omega = 8.479 rad/s on the map: the flights shrink
+// toward zero (a Zeno sequence into the vertex). The run must end, lost, at
+// once, not grow without bound inside one tick.
+TEST(WiperRun, ChatterToRestIsALossNotAHang) {
+  const auto dir = fresh_directory("run-zeno");
+  const CommandResult result = run_wiper("run " + bundled("wiper_period_one_open_loop") +
+                                         " --set plant.theta_deg=20 --set controller.parameters.omega_radps=8.479"
+                                         " --set controller.parameters.amplitude_deg=9 --out " + dir.string());
+  EXPECT_EQ(result.exit_code, 3) << result.out << result.err;
+  const json summary = json::parse(read_text(dir / "summary.json"));
+  EXPECT_NE(summary["reason"].get<std::string>().find("chattered to rest"), std::string::npos) << summary["reason"];
+  EXPECT_LT(summary["true_impacts"].get<int>(), 1000);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WiperRun, ALostPuckEndsWithExitCodeThreeAndKeepsTheRecord) {
   const auto dir = fresh_directory("run-lost");
   // With 0.9 m arms the orbit's impacts, 0.97 m out, fly over their ends.
