@@ -9,6 +9,7 @@
 #include "cli/analytic_command.h"
 #include "cli/compare_command.h"
 #include "cli/control_command.h"
+#include "cli/render_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   register_control_command(app, action);
   register_validate_command(app, action);
   register_run_command(app, action);
+  register_render_command(app, action);
   register_sweep_command(app, action);
   register_compare_command(app, action);
   try {
