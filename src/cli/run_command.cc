@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
 #include "report/atomic_file.h"
+#include "render/render_run.h"
 #include "report/progress_bar.h"
 #include "runner/run_directory.h"
 #include "runner/scenario_run.h"
@@ -22,14 +24,22 @@ struct RunRequest {
   std::filesystem::path scenario_file;
   std::filesystem::path out_dir;
   std::vector<std::string> overrides;
+  std::filesystem::path video;  // --video FILE
   bool json = false;
 };
+
+bool writes(const scenario::Scenario& s, scenario::OutputItem item) {
+  return std::find(s.output.write.begin(), s.output.write.end(), item) != s.output.write.end();
+}
 
 int run_scenario(const RunRequest& request) {
   scenario::LoadOptions options;
   options.overrides = request.overrides;
   options.check_runnable = true;
-  const scenario::Scenario s = scenario::load_scenario(request.scenario_file, options);
+  scenario::Scenario s = scenario::load_scenario(request.scenario_file, options);
+  // A video is drawn from the recording, never from the plant: ask for it.
+  const bool video = !request.video.empty() || writes(s, scenario::OutputItem::kVideo);
+  if (video && !writes(s, scenario::OutputItem::kTrajectory)) s.output.write.push_back(scenario::OutputItem::kTrajectory);
   const std::filesystem::path dir = !request.out_dir.empty() ? request.out_dir
                                     : !s.output.directory.empty() ? std::filesystem::path(s.output.directory)
                                                                   : std::filesystem::path("out") / s.name;
@@ -42,6 +52,12 @@ int run_scenario(const RunRequest& request) {
   const runner::ScenarioRun run = runner::run_scenario(s, run_options);
   bar.finish();
   runner::write_run_directory(run, dir);
+  if (video) {
+    render::RenderOptions render_options;
+    render_options.video = !request.video.empty() ? request.video : dir / "video.mp4";
+    render_options.progress = report::ProgressBar::stderr_is_terminal();
+    render::render_run_directory(dir, render_options);
+  }
   const Json summary = runner::summary_json(run);
   std::string line = "run ";
   line.append(s.name).append(": ").append(run.verdict);
@@ -64,6 +80,8 @@ void register_run_command(CLI::App& parent, std::function<int()>& action) {
       ->check(CLI::ExistingFile);
   command->add_option("--out", request->out_dir, "the run directory (default: the scenario's output.directory)");
   command->add_option("--set", request->overrides, "override a key: --set controller.parameters.kappa_fb=0.3");
+  command->add_option("--video", request->video,
+                      "also render the run to this H.264 MP4 (docs/rendering.md; output.write: [video] writes DIR/video.mp4)");
   command->add_flag("--json", request->json, "print the summary as JSON");
   command->callback([&action, request] { action = [request] { return run_scenario(*request); }; });
 }

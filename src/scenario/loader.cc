@@ -110,13 +110,6 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
                             to_string(plant.kind) + " plant",
                         "a backend that runs now: map, exact-planar or physics (wiper), exact or physics (square-wedge), exact, map or physics (ball)");
   }
-  const auto& write = scenario.output.write;
-  if (std::find(write.begin(), write.end(), OutputItem::kVideo) != write.end()) {
-    const Node* node = find_path(tree, {"output", "write"});
-    throw ScenarioError(node ? node->where : tree.where, "output.write",
-                        "video is not available yet (it needs the physics backend's renderer)",
-                        "outputs among: impacts, detections, trajectory, summary, figures");
-  }
   if (scenario.controller.plugin_path.empty()) return;
   try {  // loading is the only way to know that a plugin works and takes its parameters
     controllers::load_plugin_controller(scenario.controller.plugin_path, scenario.controller.parameters);

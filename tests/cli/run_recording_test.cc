@@ -121,6 +121,27 @@ TEST(WiperRunPhysics, SameScenarioSameBytesInEveryOutput) {
   std::filesystem::remove_all(second);
 }
 
+// --video renders the run directory's recording (and makes sure there is
+// one): an H.264 MP4 with one frame per recorded frame.
+TEST(WiperRunPhysics, VideoIsRenderedFromTheRecording) {
+  const auto dir = fresh_directory("run-video");
+  const auto video = dir / "run.mp4";
+  run_ok(bundled("wiper_period_one_physics") + " --set stop.duration_s=4 --set 'output.write=[impacts, summary]'" +
+         " --out " + dir.string() + " --video " + video.string());
+  ASSERT_TRUE(std::filesystem::exists(dir / "trajectory.csv"));
+  const size_t recorded = frames(dir).size();
+  EXPECT_EQ(recorded, 121u);  // 4 s at 30 frames per second, both ends
+  const std::string probe = "ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                            "stream=codec_name,width,height,nb_read_frames -of csv=p=0 " + video.string();
+  std::FILE* pipe = ::popen(probe.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[256] = {};
+  ASSERT_NE(std::fgets(line, sizeof line, pipe), nullptr);
+  ::pclose(pipe);
+  EXPECT_EQ(std::string(line), "h264,1280,720," + std::to_string(recorded) + "\n");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WiperRunOutput, AnImpossibleDirectoryIsRefusedBeforeTheRun) {
   const auto parent = fresh_directory("run-not-a-dir");
   std::filesystem::create_directories(parent);

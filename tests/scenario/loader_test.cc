@@ -128,9 +128,8 @@ TEST(ScenarioLoader, PhysicsRunsForEveryPlant) {
   EXPECT_EQ(physics.motors.speed_limit_radps, 20.0);  // physics_model.h's default
   EXPECT_EQ(physics.plant.arm_length_m, 0.8);
   EXPECT_EQ(physics.controller.theta_estimate_rad, deg_to_rad(41.0));
-  // Runnable but for its video output, which needs the renderer.
-  const std::string video = refusal("valid/wiper_physics.yaml", {{}, true});
-  EXPECT_NE(video.find("output.write: video is not available yet"), std::string::npos) << video;
+  // Its video output is drawn from the recording by the renderer.
+  EXPECT_EQ(refusal("valid/wiper_physics.yaml", {{}, true}), "accepted");
   EXPECT_EQ(refusal("valid/wiper_physics.yaml", {{"output.write=[impacts, summary]"}, true}), "accepted");
   EXPECT_EQ(refusal("valid/wiper_period_one.yaml", {{}, true}), "accepted");
   EXPECT_EQ(refusal("valid/ball_deadbeat.yaml", {{"plant.backend=physics"}, true}), "accepted");

@@ -54,9 +54,18 @@ TEST(ValidateCommand, AnInvalidFileGivesItsErrorAndExitTwo) {
 TEST(ValidateCommand, SetAndRunnableApplyToEveryFile) {
   const std::string file = kDir + "/valid/wiper_physics.yaml";
   EXPECT_EQ(validate({file}).exit_code, 0);
-  const Outcome runnable = validate({"--runnable", file});
-  EXPECT_EQ(runnable.exit_code, 2);
-  EXPECT_NE(runnable.out.find("video is not available yet"), std::string::npos) << runnable.out;
+  EXPECT_EQ(validate({"--runnable", file}).exit_code, 0);
+  // Valid, but a text file is no plugin: only --runnable loads it.
+  const std::vector<std::string> not_a_plugin = {"--set", "controller.name=", "--set",
+                                                 "controller.plugin=" + kDir + "/CMakeLists.txt"};
+  std::vector<std::string> plain = not_a_plugin, runnable = not_a_plugin;
+  plain.push_back(file);
+  runnable.insert(runnable.begin(), "--runnable");
+  runnable.push_back(file);
+  EXPECT_EQ(validate(plain).exit_code, 0);
+  const Outcome refused = validate(runnable);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.out.find("plugin"), std::string::npos) << refused.out;
   EXPECT_EQ(validate({"--runnable", "--set", "plant.backend=map", "--set", "output.write=[impacts]", file})
                 .exit_code,
             0);

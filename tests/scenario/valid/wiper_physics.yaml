@@ -1,5 +1,4 @@
-# The physics backend: valid, but not available yet (wiper validate --runnable
-# refuses it).
+# The physics backend with a video output: valid and runnable.
 plant:
   kind: wiper
   backend: physics
