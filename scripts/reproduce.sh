@@ -33,8 +33,8 @@ reproduce() {
       "$wiper" analytic region 6.5a --out "$dir/analytic-6.5a"
       "$wiper" analytic region 6.5b --out "$dir/analytic-6.5b"
       run "$scenarios/wiper_period_one_physics.yaml" --out "$dir/physics-period-one"
-      if [ -f "$root/sweeps/figure_6_5_physics.yaml" ]; then
-        "$wiper" sweep "$root/sweeps/figure_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
+      if [ -f "$root/sweeps/fig_6_5_physics.yaml" ]; then
+        "$wiper" sweep "$root/sweeps/fig_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
       fi ;;
     6.6)  # the square wedge's regions over e.
       "$wiper" analytic region 6.6 --out "$dir/analytic" ;;

@@ -1,5 +1,7 @@
 #include "physics/bullet_world.h"
 
+#include "physics/bullet_solver.h"
+
 #include <cmath>
 
 #include "physics/arm_geometry.h"
@@ -10,9 +12,7 @@ namespace {
 // Collision margins far below the puck's and arms' sizes: Bullet's 4 cm
 // default would exceed the arms' half-width and round every face.
 constexpr double kMargin_m = 1e-4;
-constexpr int kSolverIterations = 60;
 
-btVector3 to_bt(const Eigen::Vector2d& v, double z = 0) { return {v.x(), v.y(), z}; }
 }  // namespace
 
 BulletWorld::BulletWorld(const PhysicsModel& model, const std::array<double, 2>& mu, void* owner,
@@ -41,18 +41,7 @@ BulletWorld::~BulletWorld() {
   world_->removeRigidBody(puck_.get());
 }
 
-void BulletWorld::configure_solver() {
-  btContactSolverInfo& info = world_->getSolverInfo();
-  // Default 0.2 m/s: slower impacts would get e = 0; we want e at every speed.
-  info.m_restitutionVelocityThreshold = 0;
-  // Split impulse keeps penetration recovery out of the velocities (no energy gain)...
-  info.m_splitImpulse = 1;
-  // ...and its default threshold (-0.04) lets shallow penetrations use Baumgarte, inflating e.
-  info.m_splitImpulsePenetrationThreshold = 0;
-  // Default 10 Gauss-Seidel iterations leave the contact and the servo (both
-  // acting on the arm) unconverged: e came out 0.687 for 0.7 at 0.2 m/s.
-  info.m_numIterations = kSolverIterations;
-}
+void BulletWorld::configure_solver() { configure_impact_solver(world_->getSolverInfo()); }
 
 void BulletWorld::make_puck() {
   const PuckSpec& spec = model_.puck;

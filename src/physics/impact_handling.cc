@@ -9,13 +9,13 @@
 #include <cmath>
 
 #include "physics/arm_geometry.h"
+#include "physics/bullet_solver.h"
 #include "physics/impact_refinement.h"
 #include "physics/world_impl.h"
 
 namespace wiper::physics {
 
 namespace {
-Eigen::Vector2d to_2d(const btVector3& v) { return {v.x(), v.y()}; }
 }  // namespace
 
 ArmSample PhysicsWorld::Impl::arm_at(int arm, double t_s) const {

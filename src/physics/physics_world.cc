@@ -8,6 +8,7 @@
 
 #include "physics/arm_geometry.h"
 #include "physics/arm_servo.h"
+#include "physics/bullet_solver.h"
 #include "physics/bullet_world.h"
 #include "physics/impact_refinement.h"
 #include "physics/world_impl.h"
@@ -15,9 +16,6 @@
 namespace wiper::physics {
 
 namespace {
-btVector3 to_bt(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0}; }
-Eigen::Vector2d to_2d(const btVector3& v) { return {v.x(), v.y()}; }
-
 void pre_tick(btDynamicsWorld* world, btScalar) {
   static_cast<PhysicsWorld::Impl*>(world->getWorldUserInfo())->before_step();
 }
@@ -25,17 +23,6 @@ void post_tick(btDynamicsWorld* world, btScalar) {
   static_cast<PhysicsWorld::Impl*>(world->getWorldUserInfo())->scan_contacts();
 }
 }  // namespace
-
-double CommandSegment::position(int arm, double t_s) const {
-  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(arm)];
-  const double tau = t_s - t0_s;
-  return s.position + s.velocity * tau + s.acceleration * tau * tau / 2;
-}
-
-double CommandSegment::velocity(int arm, double t_s) const {
-  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(arm)];
-  return s.velocity + s.acceleration * (t_s - t0_s);
-}
 
 PhysicsWorld::Impl::Impl(const PhysicsModel& model, double t0_s, const PuckState& puck,
                          const std::array<ArmSample, 2>& arms)

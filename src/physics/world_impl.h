@@ -7,18 +7,12 @@
 #include <vector>
 
 #include "physics/bullet_world.h"
+#include "physics/command_segment.h"
 #include "physics/physics_world.h"
 
 namespace wiper::physics {
 
 // The quadratic an arm follows from t0 (the command in force).
-struct CommandSegment {
-  double t0_s = 0;
-  ArmCommand command;
-  double position(int arm, double t_s) const;
-  double velocity(int arm, double t_s) const;
-};
-
 // What the contact scan found for one arm at the end of a step.
 struct ArmContact {
   bool pushing = false;  // a penetrating point carried an impulse in this step

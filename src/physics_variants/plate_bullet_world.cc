@@ -1,5 +1,7 @@
 #include "physics_variants/plate_bullet_world.h"
 
+#include "physics/bullet_solver.h"
+
 namespace wiper::physics_variants {
 
 namespace {
@@ -8,12 +10,11 @@ namespace {
 constexpr double kMargin_m = 1e-4;
 // At Bullet's 10 iterations the contact and a plate's own dynamics do not
 // converge (the Wiper world measured e = 0.687 for 0.7, docs/physics.md).
-constexpr int kSolverIterations = 60;
 // Collision groups: the object meets the plates, the plates never meet each
 // other (the square wedge's faces reach past the vertex, through each other).
 constexpr int kObjectGroup = 1, kPlateGroup = 2;
 
-btVector3 to_bt(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+using physics::to_bt3;
 btVector3 axis_vector(int axis) { return axis == 0 ? btVector3(1, 0, 0) : btVector3(0, 1, 0); }
 }  // namespace
 
@@ -26,7 +27,7 @@ PlateBulletWorld::PlateBulletWorld(const PlateWorldModel& model, const std::arra
       solver_(std::make_unique<btSequentialImpulseConstraintSolver>()),
       world_(std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                        solver_.get(), configuration_.get())) {
-  world_->setGravity(to_bt(model.gravity_mps2));
+  world_->setGravity(to_bt3(model.gravity_mps2));
   configure_solver();
   make_object();
   for (int i = 0; i < model.plate_count; ++i) make_plate(i, positions[static_cast<std::size_t>(i)]);
@@ -40,16 +41,7 @@ PlateBulletWorld::~PlateBulletWorld() {
   world_->removeRigidBody(object_.get());
 }
 
-void PlateBulletWorld::configure_solver() {
-  btContactSolverInfo& info = world_->getSolverInfo();
-  // Default 0.2 m/s: slower impacts would get e = 0.
-  info.m_restitutionVelocityThreshold = 0;
-  // Split impulse keeps penetration recovery out of the velocities...
-  info.m_splitImpulse = 1;
-  // ...and its default threshold (-0.04) would let shallow penetrations use Baumgarte, inflating e.
-  info.m_splitImpulsePenetrationThreshold = 0;
-  info.m_numIterations = kSolverIterations;
-}
+void PlateBulletWorld::configure_solver() { physics::configure_impact_solver(world_->getSolverInfo()); }
 
 void PlateBulletWorld::make_object() {
   const double r = model_.object_radius_m;

@@ -10,13 +10,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/bullet_solver.h"
 #include "physics_variants/gap_root.h"
 #include "physics_variants/plate_world_impl.h"
 
 namespace wiper::physics_variants {
 
 namespace {
-Eigen::Vector2d to_2d(const btVector3& v) { return {v.x(), v.y()}; }
+using physics::to_2d;
 
 struct Parabola {
   double t0_s;

@@ -8,13 +8,14 @@
 #include <numbers>
 
 #include "core/parameter_error.h"
+#include "physics/bullet_solver.h"
 #include "physics_variants/plate_world_impl.h"
 
 namespace wiper::physics_variants {
 
 namespace {
-btVector3 to_bt(const Eigen::Vector2d& v) { return {v.x(), v.y(), 0}; }
-Eigen::Vector2d to_2d(const btVector3& v) { return {v.x(), v.y()}; }
+using physics::to_2d;
+using physics::to_bt;
 
 void pre_tick(btDynamicsWorld* world, btScalar) {
   static_cast<PlateWorld::Impl*>(world->getWorldUserInfo())->before_step();
@@ -23,21 +24,6 @@ void post_tick(btDynamicsWorld* world, btScalar) {
   static_cast<PlateWorld::Impl*>(world->getWorldUserInfo())->scan_contacts();
 }
 }  // namespace
-
-double PlateSegment::position(int plate, double t_s) const {
-  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(plate)];
-  const double tau = t_s - t0_s;
-  return s.position + s.velocity * tau + s.acceleration * tau * tau / 2;
-}
-
-double PlateSegment::velocity(int plate, double t_s) const {
-  const ArmSetpoint& s = command.arms[static_cast<std::size_t>(plate)];
-  return s.velocity + s.acceleration * (t_s - t0_s);
-}
-
-double PlateSegment::acceleration(int plate) const {
-  return command.arms[static_cast<std::size_t>(plate)].acceleration;
-}
 
 PlateWorld::Impl::Impl(const PlateWorldModel& model, double t0_s, const ObjectState& object,
                        const std::array<ArmSample, 2>& plates)

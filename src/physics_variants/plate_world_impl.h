@@ -6,20 +6,13 @@
 #include <limits>
 #include <vector>
 
+#include "physics/command_segment.h"
 #include "physics_variants/plate_bullet_world.h"
 #include "physics_variants/plate_world.h"
 
 namespace wiper::physics_variants {
 
 // The quadratics the plates follow from t0 (the command in force).
-struct PlateSegment {
-  double t0_s = 0;
-  ArmCommand command;
-  double position(int plate, double t_s) const;
-  double velocity(int plate, double t_s) const;
-  double acceleration(int plate) const;
-};
-
 // What the contact scan found for one plate at the end of a step.
 struct PlateContact {
   bool pushing = false;  // a penetrating point carried an impulse in this step
@@ -53,7 +46,7 @@ struct PlateWorld::Impl {
   double t0_s_;
   long steps_ = 0;
   Eigen::Vector2d gravity_;
-  PlateSegment current_, previous_;
+  physics::CommandSegment current_, previous_;
   PlateStepStart start_;
   std::array<PlateContact, 2> contacts_{};
   std::array<bool, 2> touching_{false, false};
