@@ -1,8 +1,12 @@
 #include "scenario/tree.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
+#include <sstream>
 
 namespace wiper::scenario {
 
@@ -88,6 +92,59 @@ struct Converter {
   }
 };
 
+// Where a document's first node starts. yaml-cpp 0.7's LoadAll never returns
+// on some invalid texts (a ',' where a node should begin, jbeder/yaml-cpp#1040):
+// its parser then yields endless empty documents without moving. So the
+// documents are counted here, with its event parser, before anything is built.
+struct DocumentStarts : YAML::EventHandler {
+  std::optional<YAML::Mark> first_node;
+  void note(const YAML::Mark& mark) {
+    if (!first_node) first_node = mark;
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { note(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    note(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(mark);
+  }
+  void OnMapEnd() override {}
+};
+
+// Throws (YAML::Exception, ScenarioError) unless `text` holds at most one
+// document. A document that starts no further on than the one before is the
+// stuck parser: the text is not valid YAML there. Three documents are read so
+// that a stuck second one is told from a real second document.
+void check_one_document(const std::string& text, const Converter& converter) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  std::vector<YAML::Mark> starts;
+  while (starts.size() < 3) {
+    DocumentStarts document;
+    if (!parser.HandleNextDocument(document)) break;
+    const YAML::Mark at = document.first_node.value_or(YAML::Mark());
+    if (!starts.empty() && at.pos <= starts.back().pos) {
+      const std::size_t pos = static_cast<std::size_t>(std::max(at.pos, 0));
+      const bool shown = pos < text.size() && std::isgraph(static_cast<unsigned char>(text[pos]));
+      throw ScenarioError(converter.at(at), "",
+                          shown ? std::string("not valid YAML: unexpected '").append(1, text[pos]).append("'")
+                                : std::string("not valid YAML: the parser is stuck here"),
+                          "a YAML text file (docs/scenarios.md)");
+    }
+    starts.push_back(at);
+  }
+  if (starts.size() > 1)
+    throw ScenarioError(converter.at(starts[1]), "", "a second YAML document", "one scenario (one document) per file");
+}
+
 }  // namespace
 
 Node parse_yaml(const std::string& text, const std::string& source, bool has_lines) {
@@ -95,22 +152,20 @@ Node parse_yaml(const std::string& text, const std::string& source, bool has_lin
   if (text.find('\0') != std::string::npos)
     throw ScenarioError(converter.at(YAML::Mark()), "", "not a YAML file (it holds binary data)",
                         "a YAML text file (docs/scenarios.md)");
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    check_one_document(text, converter);
+    document = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     throw ScenarioError(converter.at(error.mark), "", "not valid YAML: " + error.msg,
                         "a YAML text file (docs/scenarios.md)");
   }
-  if (documents.empty()) {
+  if (document.IsNull() && document.Mark().line < 0) {  // no document at all: an empty text
     Node empty;
     empty.where = converter.at(YAML::Mark());
     return empty;
   }
-  if (documents.size() > 1)
-    throw ScenarioError(converter.at(documents[1].Mark()), "", "a second YAML document",
-                        "one scenario (one document) per file");
-  return converter.convert(documents.front(), "");
+  return converter.convert(document, "");
 }
 
 void merge_into(Node& base, const Node& over) {

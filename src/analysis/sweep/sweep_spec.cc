@@ -1,6 +1,7 @@
 #include "analysis/sweep/sweep_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -27,13 +28,31 @@ bool name_character(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
 }
 
+// Double-quoted YAML: control characters escaped, since a raw line break
+// inside quotes would read back folded to a space.
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      const char* digits = "0123456789abcdef";
+      out.append("\\x").append(1, digits[byte >> 4]).append(1, digits[byte & 15]);
+      continue;
+    }
     if (c == '"' || c == '\\') out.push_back('\\');
     out.push_back(c);
   }
   return out.append("\"");
+}
+
+// Plain text that reads back as itself inside flow YAML ([a, b], {k: v}):
+// numbers, names and key paths. Anything else (",", ":", "#", brackets,
+// spaces, an empty text) must be quoted, which cannot change its meaning: it
+// is no number either way.
+bool plain_is_safe(const std::string& text) {
+  return !text.empty() && text != "-" && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == '+';
+  });
 }
 
 // A key path as the scenario's --set takes it: dotted keys, [i] for items.
@@ -177,7 +196,7 @@ const char* to_string(AnalyticRegion region) {
 std::string flow_text(const Node& node) {
   switch (node.kind) {
     case Node::Kind::kNull: return "~";
-    case Node::Kind::kScalar: return node.quoted ? quoted(node.scalar) : node.scalar;
+    case Node::Kind::kScalar: return node.quoted || !plain_is_safe(node.scalar) ? quoted(node.scalar) : node.scalar;
     case Node::Kind::kSequence: {
       std::string text = "[";
       for (std::size_t i = 0; i < node.items.size(); ++i) text.append(i ? ", " : "").append(flow_text(node.items[i]));
@@ -186,7 +205,10 @@ std::string flow_text(const Node& node) {
     case Node::Kind::kMap: {
       std::string text = "{";
       for (std::size_t i = 0; i < node.entries.size(); ++i)
-        text.append(i ? ", " : "").append(node.entries[i].key).append(": ").append(flow_text(node.entries[i].value));
+        text.append(i ? ", " : "")
+            .append(plain_is_safe(node.entries[i].key) ? node.entries[i].key : quoted(node.entries[i].key))
+            .append(": ")
+            .append(flow_text(node.entries[i].value));
       return text.append("}");
     }
   }

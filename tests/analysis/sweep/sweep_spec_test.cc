@@ -71,6 +71,22 @@ TEST(SweepSpec, QuotedTextStaysText) {
   EXPECT_EQ(flow_text(spec.grid[0].values[1]), "\"a\\\"b\"");
 }
 
+// Found by fuzzing (tests/fuzz/regressions/sweep/): plain text that holds
+// flow indicators, or nothing, was written unquoted and read back as
+// something else ("a, b" as two items, an empty text as null).
+TEST(SweepSpec, FlowTextOfAnyPlainTextReadsBackAsThatText) {
+  const SweepSpec spec = parse("base: b.yaml\nlist:\n  - {description: !t , x: [1]}\n"
+                               "  - description: a, [b] # c\n    x: {k: v}\n");
+  EXPECT_EQ(spec.list[0][0].value_text(), "\"\"");
+  EXPECT_EQ(spec.list[1][0].value_text(), "\"a, [b]\"");
+  EXPECT_EQ(spec.list[1][1].value_text(), "{k: v}");  // simple tokens stay plain
+  for (const auto& cell : spec.list)
+    for (const Assignment& a : cell) {
+      const scenario::Node again = scenario::parse_yaml(a.value_text(), "--set", false);
+      EXPECT_EQ(flow_text(again), a.value_text());
+    }
+}
+
 TEST(SweepSpec, UnknownKeyIsLocatedWithTheNearestKey) {
   EXPECT_EQ(refusal("base: b.yaml\ngird: {plant.theta_deg: [40]}\n"),
             "dir/s.yaml:2:1: gird: unknown key; expected one of: name, description, base, grid, list, set, "

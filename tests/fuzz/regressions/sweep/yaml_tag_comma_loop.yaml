@@ -1,0 +1,1 @@
+!n ,»≈NSt6locale5

@@ -1,0 +1,2 @@
+!tag ,
+plant: {kind: wiper}
