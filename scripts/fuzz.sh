@@ -17,10 +17,8 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 build=${WIPER_FUZZ_BUILD:-$root/build-fuzz}
 
-if ! command -v clang++ >/dev/null; then
-  echo "fuzz: clang++ is missing (Debian: apt-get install clang libclang-rt-14-dev)" >&2
-  exit 2
-fi
+# clang and its libFuzzer runtime, installed by the project's setup when missing.
+WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 "$root/scripts/setup.sh"
 
 replay=0
 targets=(scenario sweep recording)

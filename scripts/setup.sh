@@ -5,6 +5,8 @@
 #   scripts/setup.sh            install + configure + build (Release)
 #   WIPER_BUILD_TYPE=Debug scripts/setup.sh
 #   WIPER_SKIP_BUILD=1 scripts/setup.sh   install only
+#   WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 scripts/setup.sh
+#                               also these (scripts/fuzz.sh and sanitize.sh ask for clang)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,6 +17,8 @@ packages=(
   gnuplot-nox parallel
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
+# shellcheck disable=SC2206  # a space-separated list, split on purpose
+packages+=(${WIPER_EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${packages[@]}"; do

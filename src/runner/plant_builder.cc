@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 
 #include "analytic/ball_orbits.h"
 #include "analytic/planar_model.h"
@@ -142,10 +143,16 @@ std::unique_ptr<Plant> square_wedge(const Scenario& s) {
 std::array<ArmSample, 2> arms_start(const Scenario& s, double t0_s, controllers::Controller* controller) {
   std::array<ArmSample, 2> arms{};
   if (!controller) return arms;
-  controller->reset(scenario::controller_constants(s), t0_s);
-  ArmMeasurement at_start;
-  at_start.t_s = t0_s;
-  const ArmCommand first = controller->on_tick(at_start);
+  ArmCommand first;
+  try {
+    controller->reset(scenario::controller_constants(s), t0_s);
+    ArmMeasurement at_start;
+    at_start.t_s = t0_s;
+    first = controller->on_tick(at_start);
+  } catch (const std::exception& error) {
+    throw ControllerStartFailure(std::string("the controller failed before the run: ") + error.what());
+  }
+  if (!is_finite(first, 2)) throw ControllerStartFailure("the controller's first command is not finite");
   for (std::size_t i = 0; i < 2; ++i) {
     const double position = std::clamp(first.arms[i].position, s.plant.arm_min, s.plant.arm_max);
     arms[i] = {position, position == first.arms[i].position ? first.arms[i].velocity : 0.0};

@@ -3,6 +3,7 @@
 // plants (maps and exact models) and the physics plant behind one interface.
 
 #include <memory>
+#include <stdexcept>
 
 #include "controllers/controller.h"
 #include "core/plant.h"
@@ -16,7 +17,15 @@ namespace wiper::runner {
 // With a controller, the arms of the physics and exact-planar plants start
 // where its first command puts them, at its rate (else a real servo spends its
 // first second catching up, docs/physics.md); the controller is reset for that
-// and must be reset again before the run (run_closed_loop does).
+// and must be reset again before the run (run_closed_loop does). A controller
+// that fails then throws ControllerStartFailure.
+// The controller failed (threw, or commanded a non-finite position) when asked
+// for its first command: a controller fault, before any step.
+class ControllerStartFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // The Bullet model of a Wiper scenario on the physics backend: geometry,
 // materials, motors, the step at the control period. Validated.
 physics::PhysicsModel physics_model(const scenario::Scenario& scenario);

@@ -58,9 +58,16 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   controllers::register_builtin_controllers(registry);
   std::unique_ptr<controllers::Controller> controller =
       registry.create(scenario::controller_spec(s), s.plant.kind);
-  std::unique_ptr<Plant> plant = build_plant(s, controller.get());
-  std::unique_ptr<Plant> shadow;
-  if (options.record_frames) shadow = shadow_plant(s, *controller, out.ghost_kind);
+  std::unique_ptr<Plant> plant, shadow;
+  try {
+    plant = build_plant(s, controller.get());
+    if (options.record_frames) shadow = shadow_plant(s, *controller, out.ghost_kind);
+  } catch (const ControllerStartFailure& failure) {
+    out.result.outcome = run::RunOutcome::kControllerFault;
+    out.result.reason = failure.what();
+    out.verdict = "fault";
+    return out;
+  }
 
   run::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;

@@ -15,6 +15,7 @@
 #include "controllers/plugin_host.h"
 #include "core/parameter_error.h"
 #include "fault_harness.h"
+#include "runner/scenario_run.h"
 
 namespace wiper::faults {
 namespace {
@@ -128,13 +129,17 @@ TEST(PluginFaultsIsolated, EveryFaultEndsTheRunWithItsReason) {
   }
 }
 
-// The plant builder's reset and first command (runner/plant_builder.h) come
-// before the closed loop, outside its fault handling: a plugin that fails
-// there makes build_plant throw, in process and out of it alike.
-TEST(PluginFaultsIsolated, AFaultAtTheFirstResetIsAnExceptionFromThePlantBuilder) {
-  const auto s = faulty_plugin_scenario("crash", "reset", 1);
-  const auto controller = isolated(s);
-  EXPECT_THROW(runner::build_plant(s, controller.get()), std::runtime_error);
+// The plant builder asks the controller for its first command before the
+// closed loop (runner/plant_builder.h): a plugin that fails there is a
+// ControllerStartFailure, which a scenario run reports as a controller fault.
+TEST(PluginFaultsIsolated, AFaultAtTheFirstResetIsAControllerFault) {
+  const auto crashing = faulty_plugin_scenario("crash", "reset", 1);
+  EXPECT_THROW(runner::build_plant(crashing, isolated(crashing).get()), runner::ControllerStartFailure);
+  const auto thrown = faulty_plugin_scenario("throw", "reset", 1);
+  const runner::ScenarioRun run = runner::run_scenario(thrown);
+  EXPECT_EQ(run.verdict, "fault");
+  EXPECT_EQ(run.result.outcome, run::RunOutcome::kControllerFault);
+  EXPECT_NE(run.result.reason.find("thrown as asked"), std::string::npos) << run.result.reason;
 }
 
 TEST(PluginFaultsIsolated, ACrashNamesTheSignal) {
