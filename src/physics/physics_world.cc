@@ -103,23 +103,9 @@ void PhysicsWorld::Impl::before_step() {
 }
 
 void PhysicsWorld::Impl::scan_contacts() {
-  for (auto& c : contacts_) c = ArmContact{};
-  btDispatcher& dispatcher = *bullet_.world().getDispatcher();
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    int arm = bullet_.arm_index(manifold->getBody0());
-    if (arm < 0) arm = bullet_.arm_index(manifold->getBody1());
-    if (arm < 0) continue;
-    ArmContact& contact = contacts_[static_cast<std::size_t>(arm)];
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
-      const double d = point.getDistance();
-      contact.min_distance_m = std::min(contact.min_distance_m, d);
-      // m_appliedImpulse is stale on points the solver skipped: require penetration too.
-      if (d < 0 && point.getAppliedImpulse() > 0) contact.pushing = true;
-      if (d < kReleaseGap_m) contact.near = true;
-    }
-  }
+  scan_arm_contacts(
+      *bullet_.world().getDispatcher(), [this](const btCollisionObject* body) { return bullet_.arm_index(body); },
+      contacts_);
 }
 
 void PhysicsWorld::Impl::step(const ArmCommand& command, double command_t0_s,

@@ -8,17 +8,13 @@
 
 #include "physics/bullet_world.h"
 #include "physics/command_segment.h"
+#include "physics/contact_scan.h"
 #include "physics/physics_world.h"
 
 namespace wiper::physics {
 
 // The quadratic an arm follows from t0 (the command in force).
 // What the contact scan found for one arm at the end of a step.
-struct ArmContact {
-  bool pushing = false;  // a penetrating point carried an impulse in this step
-  bool near = false;     // some point lies within kReleaseGap_m
-  double min_distance_m = std::numeric_limits<double>::infinity();
-};
 
 // The world at the start of the step being taken.
 struct StepStart {
@@ -28,9 +24,6 @@ struct StepStart {
   std::array<ArmSample, 2> arms{};
 };
 
-// A contact is released (and the next one counts as a new impact) only once
-// every point is this far apart: no double count from chatter.
-inline constexpr double kReleaseGap_m = 1e-5;
 // Approach speeds below this are resting contact, not impacts.
 inline constexpr double kMinImpactSpeed_mps = 1e-3;
 

@@ -42,7 +42,7 @@ double PlateWorld::Impl::plate_acceleration_before(int plate) const {
   return model_.mode == physics::PhysicsMode::kIdeal ? previous_.acceleration(plate) : 0.0;
 }
 
-double PlateWorld::Impl::impact_instant(int plate, const PlateContact& contact, double approach_mps) const {
+double PlateWorld::Impl::impact_instant(int plate, const physics::ArmContact& contact, double approach_mps) const {
   const int k = model_.plates[static_cast<std::size_t>(plate)].axis;
   const double dt = model_.step_s;
   const ArmSample face = plate_at(plate, start_.t_s);
@@ -56,7 +56,7 @@ double PlateWorld::Impl::impact_instant(int plate, const PlateContact& contact, 
   return start_.t_s + std::max(-dt, std::min(0.0, contact.min_distance_m) / approach_mps);
 }
 
-bool PlateWorld::Impl::handle_impact(int plate, const PlateContact& contact,
+bool PlateWorld::Impl::handle_impact(int plate, const physics::ArmContact& contact,
                                      std::vector<PlateImpact>& impacts) {
   const int k = model_.plates[static_cast<std::size_t>(plate)].axis;
   const double dt = model_.step_s, e = model_.contact.restitution;

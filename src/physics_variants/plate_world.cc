@@ -103,23 +103,9 @@ void PlateWorld::Impl::before_step() {
 }
 
 void PlateWorld::Impl::scan_contacts() {
-  for (auto& c : contacts_) c = PlateContact{};
-  btDispatcher& dispatcher = *bullet_.world().getDispatcher();
-  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
-    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    int plate = bullet_.plate_index(manifold->getBody0());
-    if (plate < 0) plate = bullet_.plate_index(manifold->getBody1());
-    if (plate < 0) continue;
-    PlateContact& contact = contacts_[static_cast<std::size_t>(plate)];
-    for (int p = 0; p < manifold->getNumContacts(); ++p) {
-      const btManifoldPoint& point = manifold->getContactPoint(p);
-      const double d = point.getDistance();
-      contact.min_distance_m = std::min(contact.min_distance_m, d);
-      // m_appliedImpulse is stale on points the solver skipped: require penetration too.
-      if (d < 0 && point.getAppliedImpulse() > 0) contact.pushing = true;
-      if (d < kReleaseGap_m) contact.near = true;
-    }
-  }
+  physics::scan_arm_contacts(
+      *bullet_.world().getDispatcher(),
+      [this](const btCollisionObject* body) { return bullet_.plate_index(body); }, contacts_);
 }
 
 void PlateWorld::Impl::step(const ArmCommand& command, double command_t0_s,
@@ -134,7 +120,7 @@ void PlateWorld::Impl::step(const ArmCommand& command, double command_t0_s,
   bullet_.step(model_.step_s);
   ++steps_;
   for (int i = 0; i < model_.plate_count; ++i) {
-    const PlateContact& contact = contacts_[static_cast<std::size_t>(i)];
+    const physics::ArmContact& contact = contacts_[static_cast<std::size_t>(i)];
     bool& touching = touching_[static_cast<std::size_t>(i)];
     const std::size_t before = impacts.size();
     if (contact.pushing && !touching) touching = handle_impact(i, contact, impacts);

@@ -7,18 +7,11 @@
 #include <vector>
 
 #include "physics/command_segment.h"
+#include "physics/contact_scan.h"
 #include "physics_variants/plate_bullet_world.h"
 #include "physics_variants/plate_world.h"
 
 namespace wiper::physics_variants {
-
-// The quadratics the plates follow from t0 (the command in force).
-// What the contact scan found for one plate at the end of a step.
-struct PlateContact {
-  bool pushing = false;  // a penetrating point carried an impulse in this step
-  bool near = false;     // some point lies within kReleaseGap_m
-  double min_distance_m = std::numeric_limits<double>::infinity();
-};
 
 // The world at the start of the step being taken.
 struct PlateStepStart {
@@ -31,9 +24,6 @@ struct PlateStepStart {
   std::array<double, 2> plate_external_dv{0, 0};
 };
 
-// A contact is released (the next one is a new impact) only once every point
-// is this far apart: no double count from chatter.
-inline constexpr double kReleaseGap_m = 1e-5;
 // Approach speeds below this are resting contact, not impacts.
 inline constexpr double kMinImpactSpeed_mps = 1e-3;
 
@@ -48,7 +38,7 @@ struct PlateWorld::Impl {
   Eigen::Vector2d gravity_;
   physics::CommandSegment current_, previous_;
   PlateStepStart start_;
-  std::array<PlateContact, 2> contacts_{};
+  std::array<physics::ArmContact, 2> contacts_{};
   std::array<bool, 2> touching_{false, false};
   // The object rests on plate i: the last step's contact pushed without an
   // impact. Along that plate's axis the solver, not the free flight, set the
@@ -64,9 +54,9 @@ struct PlateWorld::Impl {
   void scan_contacts();
   void step(const ArmCommand& command, double command_t0_s, std::vector<PlateImpact>& impacts);
   // Returns false when the contact is resting rather than an impact.
-  bool handle_impact(int plate, const PlateContact& contact, std::vector<PlateImpact>& impacts);
+  bool handle_impact(int plate, const physics::ArmContact& contact, std::vector<PlateImpact>& impacts);
   // The instant the impact found at the end of this step happened, in the previous step.
-  double impact_instant(int plate, const PlateContact& contact, double approach_mps) const;
+  double impact_instant(int plate, const physics::ArmContact& contact, double approach_mps) const;
   // The plate during the previous step (the one the impact lies in).
   ArmSample plate_at(int plate, double t_s) const;
   double plate_acceleration_before(int plate) const;
