@@ -3,6 +3,7 @@
 # physics plant gives at the same point (docs/reproductions.md).
 #
 #   scripts/reproduce.sh FIGURE [OUT_DIR]    FIGURE: 4.3 4.4 4.5 6.5 6.6 6.8 7.1 or all
+#   scripts/reproduce.sh acceleration        the positive-impact-acceleration hypothesis
 #
 # Each figure's outputs (run directories, CSV, PNG, SVG) go to OUT_DIR/FIGURE
 # (default out/reproduce). The physics sweeps of 6.5 and 6.8 take minutes;
@@ -10,7 +11,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 wiper=${WIPER:-$root/build/wiper}
-figure=${1:?usage: $0 FIGURE [OUT_DIR]  (4.3 4.4 4.5 6.5 6.6 6.8 7.1 all)}
+figure=${1:?usage: $0 FIGURE [OUT_DIR]  (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)}
 out=${2:-out/reproduce}
 scenarios=$root/scenarios
 
@@ -59,7 +60,18 @@ reproduce() {
       # 4 kg arms recoil: the realised e is 0.663, the estimate the observer needs.
       run "$scenarios/wiper_chapter7_closed_loop.yaml" --set plant.backend=physics --set plant.arm_mass_kg=4 \
         --set motors.torque_limit_nm=20 --set controller.restitution_estimate=0.663 --out "$dir/physics-e-believed-0.663" ;;
-    *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 all)" >&2; exit 2 ;;
+    acceleration)  # Chapter 4/7's hypothesis: positive impact acceleration in closed loop.
+      for gamma in gamma_dyn 0 2.45 4.9 9.81; do
+        for noise in 0 0.05; do
+          for backend in exact physics; do
+            run "$scenarios/ball_deadbeat_figure_4_3.yaml" --set plant.backend=$backend \
+              --set controller.parameters.gamma_mps2=$gamma --set controller.parameters.noise_level=$noise \
+              --set stop.impacts=200 --set 'reference.segments=[{from_impact: 1, position_ref_m: 0, velocity_ref_mps: 4.905}]' \
+              --out "$dir/gamma-$gamma-noise-$noise-$backend"
+          done
+        done
+      done ;;
+    *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)" >&2; exit 2 ;;
   esac
   echo "figure $1: $dir"
 }
