@@ -29,6 +29,12 @@ std::string progress_detail(int done, int total, double elapsed_s) {
 }
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOptions& options) {
   SweepRunStats stats;
   stats.cells = static_cast<int>(cells.size());
@@ -48,7 +54,9 @@ SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOpt
   const int total = static_cast<int>(todo.size());
   bar.update(0.0, progress_detail(0, total, 0));
   const auto work = [&](int index) {
-    if (options.cell_memory_limit_bytes > 0) {
+    // AddressSanitizer reserves terabytes of address space for its shadow
+    // memory: under it, an address-space cap would fail every cell.
+    if (options.cell_memory_limit_bytes > 0 && !kAddressSanitizer) {
       const rlimit cap{static_cast<rlim_t>(options.cell_memory_limit_bytes),
                        static_cast<rlim_t>(options.cell_memory_limit_bytes)};
       ::setrlimit(RLIMIT_AS, &cap);
