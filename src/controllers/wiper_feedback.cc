@@ -8,6 +8,13 @@
 //                 period-one values as the thesis does; 1 replaces the
 //                 (1 - kappa_fb) term's rate by the reference pattern's own
 //                 steady rate (see below)
+//               impact_acceleration_sign (-1 | 1): -1 is (7.8), the arm
+//                 decelerating at the impact; 1 puts -phi* in its place, the
+//                 same position and rate at t_u but the acceleration
+//                 +A f omega^2 sin(phi*): the accelerating branch that the
+//                 thesis's conclusion says never held the puck in the lab.
+//                 Only the closed loop takes it; the start-up and the
+//                 fallback stay on the stable open-loop sinusoid (6.62)
 //               and the common ones of wiper_blind_controller.h:
 //               amplitude_deg [deg] or gamma_dyn, omega_radps [rad/s],
 //               open_loop_impacts, sync_tolerance_s [s], max_coasted
@@ -78,20 +85,22 @@ class ReferenceTimes {
 class WiperFeedback final : public WiperBlindController {
  public:
   WiperFeedback(const WiperCommonParameters& common, double kappa, bool pattern_feedforward,
-                ReferenceSchedule reference)
+                bool accelerating, ReferenceSchedule reference)
       : WiperBlindController(common), kappa_(kappa), pattern_feedforward_(pattern_feedforward),
-        reference_(std::move(reference)), times_(&reference_) {}
+        accelerating_(accelerating), reference_(std::move(reference)), times_(&reference_) {}
   WiperFeedback(const WiperFeedback&) = delete;  // times_ points into reference_
   WiperFeedback& operator=(const WiperFeedback&) = delete;
 
  private:
   double kappa_;
   bool pattern_feedforward_;
+  bool accelerating_;
   ReferenceSchedule reference_;
   ReferenceTimes times_;
 
   bool plan_next(const WiperImpact& impact, bool closing) override;
   bool plan_hit(const WiperImpact& impact) override;
+  ArmSetpoint closed_loop_setpoint(int arm, double t_s) const override;
   double pattern_rate(int next_impact) const;
 };
 
@@ -141,6 +150,15 @@ bool WiperFeedback::plan_hit(const WiperImpact& impact) {
   return true;
 }
 
+ArmSetpoint WiperFeedback::closed_loop_setpoint(int arm, double t_s) const {
+  if (!accelerating_) return WiperBlindController::closed_loop_setpoint(arm, t_s);
+  // sin(-phi*) = -sin(phi*), cos unchanged: zero and the same rate at the
+  // anchor, the opposite acceleration.
+  WiperPeriodOne accelerating = orbit();
+  accelerating.phase_rad = -accelerating.phase_rad;
+  return sinusoid_[arm].at(t_s, accelerating);
+}
+
 }  // namespace
 
 void register_wiper_feedback(ControllerRegistry& registry) {
@@ -151,6 +169,9 @@ void register_wiper_feedback(ControllerRegistry& registry) {
       {"pattern_feedforward", "", 0.0, 0.0, 1.0,
        "0: S_dot*, R* of (7.8) at their period-one values (the thesis); 1: the "
        "reference pattern's own steady rate in the (1 - kappa_fb) term"},
+      {"impact_acceleration_sign", "", -1.0, -1.0, 1.0,
+       "-1: (7.8), the arm decelerating at each closed-loop impact; 1: the accelerating "
+       "branch (-phi* in (7.8)), the same impact rate with the opposite acceleration"},
   };
   for (ParameterSpec& spec : wiper_common_parameter_specs()) specs.push_back(std::move(spec));
   ControllerInfo info;
@@ -168,8 +189,11 @@ void register_wiper_feedback(ControllerRegistry& registry) {
     const double pattern = values.number("pattern_feedforward");
     if (pattern != 0.0 && pattern != 1.0)
       throw ParameterError("wiper_feedback.pattern_feedforward", format_number(pattern), "0 or 1");
+    const double sign = values.number("impact_acceleration_sign");
+    if (sign != -1.0 && sign != 1.0)
+      throw ParameterError("wiper_feedback.impact_acceleration_sign", format_number(sign), "-1 or 1");
     return std::unique_ptr<Controller>(std::make_unique<WiperFeedback>(
-        common, values.number("kappa_fb"), pattern == 1.0, reference));
+        common, values.number("kappa_fb"), pattern == 1.0, sign == 1.0, reference));
   };
   registry.add(std::move(info));
 }

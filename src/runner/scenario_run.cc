@@ -91,6 +91,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
       }
     };
   }
+  const double t_start = plant->time_s();
   RecordingPlant recorder(*plant, recording);
   sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
   out.result = run::run_closed_loop(recorder, *controller, sensor, scenario::controller_constants(s), loop);
@@ -99,7 +100,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   out.ghost = recorder.ghost();
   if (const auto* physics = dynamic_cast<const physics::PhysicsPlant*>(plant.get()))
     for (const physics::PhysicsImpact& impact : physics->impact_records()) out.impact_states.push_back(impact_states_of(impact));
-  out.steady = steady_state(s, out.result.true_impacts);
+  out.steady = steady_state(s, out.result.true_impacts, t_start);
   out.verdict = verdict(out.result, out.steady);
   if (options.progress) options.progress(1.0);
   return out;

@@ -84,14 +84,27 @@ void predict(const scenario::Scenario& s, SteadyState& steady) {
   }
 }
 
+// The sinusoid's phase offset phi0: its argument is omega t + phi0, and an
+// orbit's impact phase (6.53)/(6.58) is a value of that argument, not of
+// omega t. With impact_at_t0 the controller puts the orbit's right impact
+// phase at the start.
+double phase_offset(const scenario::Scenario& s, const SteadyState& steady, double omega, double t_start_s) {
+  const auto found = s.controller.parameters.find("phase_rad");
+  if (found == s.controller.parameters.end()) return 0.0;
+  if (found->second == "impact_at_t0")
+    return std::isnan(steady.predicted_phase_rad[0]) ? 0.0 : steady.predicted_phase_rad[0] - omega * t_start_s;
+  return parameter(s, "phase_rad").value_or(0.0);
+}
+
 }  // namespace
 
-SteadyState steady_state(const scenario::Scenario& s, const std::vector<TrueImpact>& impacts) {
+SteadyState steady_state(const scenario::Scenario& s, const std::vector<TrueImpact>& impacts, double t_start_s) {
   SteadyState steady;
   predict(s, steady);
   if (impacts.size() < 8) return steady;
   const std::size_t first = impacts.size() - impacts.size() / 4;
   const std::optional<double> omega = parameter(s, "omega_radps");
+  const double phi0 = omega ? phase_offset(s, steady, *omega, t_start_s) : 0.0;
   Moments flights, flights_after[2], positions[2], phases[2];
   for (std::size_t i = first; i < impacts.size(); ++i) {
     const TrueImpact& impact = impacts[i];
@@ -100,9 +113,10 @@ SteadyState steady_state(const scenario::Scenario& s, const std::vector<TrueImpa
     // The phase's spread is measured about the prediction (or the first
     // phase) so that a cluster across 0 = 2 pi is not split.
     if (omega) {
-      const double centre = std::isnan(steady.predicted_phase_rad[edge]) ? wrapped(*omega * impacts[first].t_s)
+      const double phase = *omega * impact.t_s + phi0;
+      const double centre = std::isnan(steady.predicted_phase_rad[edge]) ? wrapped(*omega * impacts[first].t_s + phi0)
                                                                           : steady.predicted_phase_rad[edge];
-      phases[edge].add(centre + std::remainder(*omega * impact.t_s - centre, 2.0 * kPi));
+      phases[edge].add(centre + std::remainder(phase - centre, 2.0 * kPi));
     }
     const double flight = impact.t_s - impacts[i - 1].t_s;
     flights.add(flight);

@@ -12,7 +12,10 @@
 
 namespace wiper::runner {
 
-SteadyState steady_state(const scenario::Scenario& scenario, const std::vector<TrueImpact>& impacts);
+// Impact phases are the sinusoid's argument omega t + phi0 at the impacts,
+// as the orbit's phases are; t_start_s is when the controller was reset.
+SteadyState steady_state(const scenario::Scenario& scenario, const std::vector<TrueImpact>& impacts,
+                         double t_start_s);
 
 // "stabilised", "lost", "fault" or "completed" (scenario_run.h).
 std::string verdict(const run::ClosedLoopResult& result, const SteadyState& steady);

@@ -69,6 +69,8 @@ TEST(WiperParameters, RefusalsNameTheNearestParameterTheRangeAndThePlant) {
   EXPECT_TRUE(contains(refusal(spec("wiper_feedback", {{"kapa_fb", "0.5"}})), "did you mean kappa_fb?"));
   EXPECT_TRUE(contains(refusal(spec("wiper_feedback", {{"kappa_fb", "1.5"}})), "allowed [0, 1]"));
   EXPECT_TRUE(contains(refusal(spec("wiper_feedback", {{"pattern_feedforward", "0.5"}})), "0 or 1"));
+  EXPECT_TRUE(contains(refusal(spec("wiper_feedback", {{"impact_acceleration_sign", "0"}})), "-1 or 1"));
+  EXPECT_TRUE(contains(refusal(spec("wiper_mirror", {{"impact_acceleration_sign", "1"}})), "unknown"));
   EXPECT_TRUE(contains(refusal(spec("wiper_mirror", {{"kappa1", "2"}})), "allowed [0, 1] s^2/m^2"));
   EXPECT_TRUE(contains(refusal(spec("wiper_mirors")), "did you mean wiper_mirror?"));
 }

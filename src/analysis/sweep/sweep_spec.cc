@@ -140,7 +140,8 @@ std::vector<std::vector<Assignment>> read_list(const Node& node, const std::stri
 
 Derivations read_derive(const MapReader& root) {
   const MapReader derive(root.get("derive"), "derive",
-                         {"omega_for_impact_distance_m", "throw_at_orbit_apex", "throw_speed_scale"},
+                         {"omega_for_impact_distance_m", "throw_at_orbit_apex", "throw_speed_scale", "orbit_phases",
+                          "lever_exact_pivots"},
                          root.where());
   Derivations d;
   d.where = derive.where();
@@ -150,6 +151,11 @@ Derivations read_derive(const MapReader& root) {
   d.throw_speed_scale = derive.number("throw_speed_scale", {0.1, 10, Bound::kClosed, Bound::kClosed, ""}, 1);
   if (!d.throw_at_orbit_apex)
     derive.refuse("throw_speed_scale", "applies to throw_at_orbit_apex only", "throw_at_orbit_apex: true");
+  d.orbit_phases = derive.choice("orbit_phases", {"true", "false"}, "false") == "true";
+  if (d.orbit_phases && d.throw_at_orbit_apex)
+    derive.refuse("orbit_phases", "the apex throw already phases the period-one orbit's arms",
+                  "orbit_phases with initial.orbit, or throw_at_orbit_apex alone");
+  d.lever_exact_pivots = derive.choice("lever_exact_pivots", {"true", "false"}, "false") == "true";
   return d;
 }
 

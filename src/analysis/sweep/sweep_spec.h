@@ -39,6 +39,16 @@ struct Derivations {
   // the physics plant's way of starting on the orbit.
   bool throw_at_orbit_apex = false;
   double throw_speed_scale = 1.0;  // the throw's velocity times this (1: on the orbit)
+  // Sets the sinusoid's phase_right_deg and phase_left_deg to the impact
+  // phases (6.53) of the orbit the cell starts on (initial.orbit's n, m), so
+  // that the arms are at rest position exactly at that orbit's impacts: the
+  // only way a period-two orbit (Fig. 6.8) is forced at all.
+  bool orbit_phases = false;
+  // Sets plant.pivot_separation_m to 2 r cos(theta), r the puck's radius:
+  // the geometry in which the map's lever about the virtual vertex is the
+  // disc's own (docs/compare.md), so that a physics sweep can tell the
+  // machine's offset pivots from everything else the map leaves out.
+  bool lever_exact_pivots = false;
   scenario::SourceLocation where;  // the derive section, for errors
 };
 
