@@ -1,5 +1,6 @@
-// Derived cell values: the frequency of (6.57) and the throw from the apex of
-// the period-one orbit, checked against the orbit itself.
+// Derived cell values: the frequency of (6.57) and of (6.51), the throw from
+// the apex of the period-one orbit, the phases (6.53) of the orbit a cell
+// starts on and the lever-exact pivots, checked against the orbits themselves.
 #include "analysis/sweep/cell_derivations.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "analytic/wedge_orbits.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
+#include "scenario/scenario_error.h"
 
 namespace wiper::sweep {
 namespace {
@@ -77,6 +79,71 @@ TEST(CellDerivations, NoOrbitBelowTheMinimumAmplitude) {
   ball.plant.kind = PlantKind::kBall;
   EXPECT_THROW(derived_values(derive, ball), ParameterError);
   EXPECT_TRUE(derived_values(Derivations{}, ball).empty());  // nothing asked, nothing checked
+}
+
+// The lab's period-two point of scenarios/wiper_period_two_open_loop.yaml.
+scenario::Scenario period_two_cell() {
+  scenario::Scenario s = physics_cell(43, 7.45);
+  s.plant.backend = scenario::Backend::kMap;
+  s.initial.kind = scenario::InitialKind::kOrbit;
+  s.initial.n = 2;
+  s.initial.m = 1;
+  return s;
+}
+
+TEST(CellDerivations, FrequencyPutsAnyOrbitsImpactsAtTheDistance) {
+  const scenario::Scenario s = period_two_cell();
+  const analytic::WedgeModel model = scenario::wedge_model(s.plant);
+  for (const analytic::OrbitLabel label : {analytic::OrbitLabel{1, 1}, analytic::OrbitLabel{3, 2}, analytic::OrbitLabel{2, 1}}) {
+    const double omega = omega_for_impact_distance(model, label, deg_to_rad(12), 0.8);
+    const auto orbit = analytic::sinusoidal_orbit(model, analytic::Actuation::kRotational, label, deg_to_rad(12), omega);
+    EXPECT_NEAR(orbit.kinematics.R * std::cos(s.plant.theta_rad), 0.8, 1e-12) << label.n << label.m;
+    if (label.is_period_one()) {  // (6.51) agrees with (6.57)
+      EXPECT_DOUBLE_EQ(omega, omega_for_impact_distance(s.plant.theta_rad, s.plant.g_mps2, label.m, 0.8));
+    }
+  }
+}
+
+TEST(CellDerivations, PhasesOfThePeriodTwoOrbitTheCellStartsOn) {
+  Derivations derive;
+  derive.omega_for_impact_distance_m = 0.8;
+  derive.orbit_phases = true;
+  const KeyValues values = derived_values(derive, period_two_cell());
+  ASSERT_EQ(values.size(), 3u);
+  // The bundled scenario's omega, 6.4 rad/s, puts the impacts 0.796 m from
+  // the vertex; R scales as 1 / omega^2. Its phases come from
+  // `wiper analytic fixed-point --n 2 --m 1 --amplitude-deg 7.45 --theta-deg 43 --e 0.5`
+  // and do not depend on omega (6.53).
+  EXPECT_NEAR(value(values, "controller.parameters.omega_radps"), 6.4 * std::sqrt(0.796 / 0.8), 2e-3);  // 0.796 is rounded
+  EXPECT_NEAR(value(values, "controller.parameters.phase_right_deg"), 2.337965995178639, 1e-9);
+  EXPECT_NEAR(value(values, "controller.parameters.phase_left_deg"), -147.08367558505617, 1e-9);
+}
+
+TEST(CellDerivations, PhasesNeedAnOrbitStartAndAnOrbitThatExists) {
+  Derivations derive;
+  derive.orbit_phases = true;
+  scenario::Scenario thrown = period_two_cell();
+  thrown.initial.kind = scenario::InitialKind::kThrow;
+  EXPECT_THROW(derived_values(derive, thrown), scenario::ScenarioError);  // the sweep file's fault
+  scenario::Scenario low = period_two_cell();
+  low.controller.parameters["amplitude_deg"] = "7.4";  // below the orbit's minimum, 7.444 deg
+  EXPECT_THROW(derived_values(derive, low), ParameterError);  // the cell's: refused
+}
+
+TEST(CellDerivations, LeverExactPivotsAndTheApexThrowBetweenThem) {
+  Derivations derive;
+  derive.lever_exact_pivots = true;
+  derive.throw_at_orbit_apex = true;
+  const scenario::Scenario s = physics_cell(40, 12);
+  const KeyValues values = derived_values(derive, s);
+  ASSERT_FALSE(values.empty());
+  EXPECT_EQ(values[0].first, "plant.pivot_separation_m");
+  EXPECT_NEAR(value(values, "plant.pivot_separation_m"), 2 * 0.03 * std::cos(deg_to_rad(40)), 1e-15);
+  // The apex sits above the virtual vertex, which moves with the pivots.
+  Derivations machine = derive;
+  machine.lever_exact_pivots = false;
+  const KeyValues at_machine = derived_values(machine, s);
+  EXPECT_NE(values[2].second, at_machine[1].second);
 }
 
 }  // namespace

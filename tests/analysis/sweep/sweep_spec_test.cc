@@ -109,6 +109,19 @@ TEST(SweepSpec, RefusesWhatCannotBeASweep) {
             std::string::npos);
   EXPECT_NE(refusal("base: b.yaml\ngrid: {a: [1]}\nderive: {throw_speed_scale: 1.1}\n").find("throw_at_orbit_apex"),
             std::string::npos);
+  EXPECT_NE(refusal("base: b.yaml\ngrid: {a: [1]}\nderive: {throw_at_orbit_apex: true, orbit_phases: true}\n")
+                .find("derive.orbit_phases"),
+            std::string::npos);
+  EXPECT_NE(refusal("base: b.yaml\ngrid: {a: [1]}\nderive: {lever_exact_pivots: yes}\n").find("lever_exact_pivots"),
+            std::string::npos);
+}
+
+TEST(SweepSpec, ReadsThePeriodTwoDerivations) {
+  const SweepSpec spec =
+      parse("base: b.yaml\ngrid: {a: [1]}\nderive: {orbit_phases: true, lever_exact_pivots: true}\n");
+  EXPECT_TRUE(spec.derive.orbit_phases);
+  EXPECT_TRUE(spec.derive.lever_exact_pivots);
+  EXPECT_FALSE(spec.derive.throw_at_orbit_apex);
 }
 
 TEST(SweepSpec, PeriodTwoMapDefaultsToTheFirstPeriodTwoOrbit) {
