@@ -7,7 +7,7 @@
 #
 # Each figure's outputs (run directories, CSV, PNG, SVG) go to OUT_DIR/FIGURE
 # (default out/reproduce). The physics sweeps of 6.5 and 6.8 take minutes;
-# everything else takes seconds.
+# everything else takes seconds to a minute.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 wiper=${WIPER:-$root/build/wiper}
@@ -37,10 +37,15 @@ reproduce() {
       if [ -f "$root/sweeps/fig_6_5_physics.yaml" ]; then
         "$wiper" sweep "$root/sweeps/fig_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
       fi ;;
-    6.6)  # the square wedge's regions over e.
-      "$wiper" analytic region 6.6 --out "$dir/analytic" ;;
-    6.8)  # the (2, 1) period-two at the lab's point, on the map and on the physics.
+    6.6)  # the square wedge's regions over e, and the (1, 1) and (2, 1) orbits swept on the map.
+      "$wiper" analytic region 6.6 --out "$dir/analytic"
+      "$wiper" sweep "$root/sweeps/fig_6_6_map.yaml" --out "$dir/map-sweep-1-1" --jobs "$(nproc)"
+      "$wiper" sweep "$root/sweeps/fig_6_6_map_period_two.yaml" --out "$dir/map-sweep-2-1" --jobs "$(nproc)" ;;
+    6.8)  # the (2, 1) period-two: its region swept, then the lab's point, on the map and on the physics.
       "$wiper" analytic region 6.8 --out "$dir/analytic"
+      for sweep in fig_6_8_map fig_6_8_physics fig_6_8_physics_lever fig_6_8_spin_frictionless fig_6_8_spin_friction; do
+        "$wiper" sweep "$root/sweeps/$sweep.yaml" --out "$dir/$sweep" --jobs "$(nproc)"
+      done
       run "$scenarios/wiper_period_two_open_loop.yaml" --out "$dir/map"
       # The machine's geometry (pivots 10 cm apart, a 3 cm puck) and the lever-exact one
       # (d = 2 r cos theta, where the map's lever arm is the disc's).
@@ -70,14 +75,16 @@ reproduce() {
               --out "$dir/gamma-$gamma-noise-$noise-$backend"
           done
         done
-      done ;;
+      done
+      # Wiper: Chapter 7's closed loop on either branch of (7.8), against impact-time jitter.
+      "$wiper" sweep "$root/sweeps/wiper_impact_acceleration.yaml" --out "$dir/wiper-branches" --jobs "$(nproc)" ;;
     *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)" >&2; exit 2 ;;
   esac
   echo "figure $1: $dir"
 }
 
 if [ "$figure" = all ]; then
-  for f in 4.3 4.4 4.5 6.5 6.6 6.8 7.1; do reproduce "$f"; done
+  for f in 4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration; do reproduce "$f"; done
 else
   reproduce "$figure"
 fi
