@@ -36,6 +36,7 @@ reproduce() {
       run "$scenarios/wiper_period_one_physics.yaml" --out "$dir/physics-period-one"
       if [ -f "$root/sweeps/fig_6_5_physics.yaml" ]; then
         "$wiper" sweep "$root/sweeps/fig_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
+        "$wiper" sweep "$root/sweeps/fig_6_5_physics_lever.yaml" --out "$dir/physics-sweep-lever" --jobs "$(nproc)"
       fi ;;
     6.6)  # the square wedge's regions over e, and the (1, 1) and (2, 1) orbits swept on the map.
       "$wiper" analytic region 6.6 --out "$dir/analytic"

@@ -43,5 +43,29 @@ TEST(Fig65Physics, AnalyticRegionAgainstThePhysicsPlant) {
   std::filesystem::remove_all(out);
 }
 
+// With the pivots where the map's lever is the puck's (lever_exact_pivots) and
+// ideal arms, the region holds: every analytic-stable cell but at most two
+// settles on its orbit, and the physics holds a band of cells beyond the
+// map's upper edge that B~ calls unstable (docs/sweeps.md).
+TEST(Fig65Physics, WithLeverExactPivotsTheRegionHoldsAndGrows) {
+  const auto out = fresh_directory("fig65-physics-lever");
+  const CommandResult run = run_wiper("sweep " + std::string(WIPER_SOURCE_DIR) +
+                                      "/sweeps/fig_6_5_physics_lever.yaml --out " + out.string() +
+                                      " --jobs 2 --no-plot --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const auto agreement = nlohmann::json::parse(run.out)["merge"]["map"]["agreement"];
+  std::printf("agreement %d of %d cells\n%s\n", agreement["agree"].get<int>(), agreement["compared"].get<int>(),
+              agreement["disagreements_by_kind"].dump(2).c_str());
+  int missed = 0, beyond = 0;
+  for (const auto& d : agreement["disagreements"]) {
+    missed += d["analytic"] == "stable";
+    beyond += d["analytic"] == "unstable" && d["simulated"] == "on-orbit";
+  }
+  EXPECT_LE(missed, 2);
+  EXPECT_GE(beyond, 5);
+  EXPECT_GE(agreement["fraction"].get<double>(), 0.9);
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace wiper::test
