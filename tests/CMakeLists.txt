@@ -28,8 +28,9 @@ foreach(source ${controller_tests})
   target_compile_definitions(controllers_${stem} PRIVATE
     WIPER_EXAMPLE_PLUGIN="$<TARGET_FILE:example_plugin>"
     WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
-    WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>")
-  add_dependencies(controllers_${stem} example_plugin wrong_version_plugin no_entry_plugin)
+    WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
+    WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>")
+  add_dependencies(controllers_${stem} example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
 endforeach()
 
 file(GLOB sensor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*_test.cc)

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -195,6 +196,7 @@ std::unique_ptr<Controller> load_isolated_plugin_controller(
     refuse(library_path, std::string("cannot make the plugin host's socket: ") + std::strerror(errno));
   // Output buffered now would be written twice, once by each process.
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(sockets[0]);
@@ -202,6 +204,11 @@ std::unique_ptr<Controller> load_isolated_plugin_controller(
     refuse(library_path, std::string("cannot start the plugin host: ") + std::strerror(errno));
   }
   if (pid == 0) {
+    // Die with the parent: a plugin blocked in a call would otherwise outlive
+    // a program killed before it could kill the child (the socket's end wakes
+    // only a child that is waiting for a request).
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(0);  // the parent died before prctl
     ::close(sockets[0]);
     host::serve(sockets[1], library_path, parameters);
   }

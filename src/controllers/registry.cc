@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "controllers/plugin_controller.h"
+#include "controllers/plugin_launch.h"
 #include "core/parameter_error.h"
 
 namespace wiper::controllers {
@@ -27,7 +27,7 @@ std::vector<std::string> ControllerRegistry::names() const {
 
 std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spec,
                                                        PlantKind plant) const {
-  if (!spec.plugin_path.empty()) return load_plugin_controller(spec.plugin_path, spec.parameters);
+  if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
   const ControllerInfo* info = find(spec.name);
   if (!info) {
     const auto suggestion = nearest_name(spec.name, names());

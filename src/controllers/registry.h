@@ -12,6 +12,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/parameters.h"
+#include "controllers/plugin_launch.h"
 #include "controllers/reference.h"
 
 namespace wiper::controllers {
@@ -19,6 +20,7 @@ namespace wiper::controllers {
 struct ControllerSpec {
   std::string name;                               // a registered name...
   std::string plugin_path;                        // ...or an external plugin (plugin_abi.h)
+  PluginLaunch plugin_launch;                     // how the plugin is run (plugin_launch.h)
   std::map<std::string, std::string> parameters;  // name -> text, validated on creation
   ReferenceSchedule reference;                    // for tracking controllers
 };
@@ -40,7 +42,8 @@ class ControllerRegistry {
   std::vector<std::string> names() const;
   // Validates the spec for `plant` (unknown name, wrong plant, bad parameter or
   // reference: ParameterError) and creates the controller; with a plugin_path,
-  // loads the external controller instead (the plugin validates its parameters).
+  // loads the external controller instead, as spec.plugin_launch says (the
+  // plugin validates its parameters).
   std::unique_ptr<Controller> create(const ControllerSpec& spec, PlantKind plant) const;
 
  private:

@@ -1,0 +1,36 @@
+#pragma once
+// How an external controller is run, and the one function that runs it so.
+//
+//   kProcess    in the plugin host (plugin_host.h): a child process per
+//               plugin, so that a plugin that crashes or blocks ends the run
+//               as a controller fault instead of ending or hanging the
+//               program. Costs a round trip between processes per call.
+//   kInProcess  loaded into this process (plugin_controller.h): no round
+//               trip, but the program shares the plugin's fate.
+//
+// kProcess is the default: a plugin is code the program did not write.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "controllers/controller.h"
+#include "controllers/plugin_host.h"
+
+namespace wiper::controllers {
+
+enum class PluginIsolation { kProcess, kInProcess };
+const char* to_string(PluginIsolation isolation);  // "process", "in-process"
+
+struct PluginLaunch {
+  PluginIsolation isolation = PluginIsolation::kProcess;
+  PluginHostOptions host;  // read with kProcess only
+};
+
+// Refusals at load are ParameterErrors either way (plugin_controller.h,
+// plugin_host.h); faults during a run are exceptions from the calls.
+std::unique_ptr<Controller> load_plugin(const std::string& library_path,
+                                        const std::map<std::string, std::string>& parameters,
+                                        const PluginLaunch& launch);
+
+}  // namespace wiper::controllers
