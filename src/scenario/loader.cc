@@ -4,7 +4,7 @@
 #include <cctype>
 #include <limits>
 
-#include "controllers/plugin_controller.h"
+#include "controllers/plugin_launch.h"
 #include "scenario/sections.h"
 
 namespace wiper::scenario {
@@ -111,8 +111,12 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
                         "a backend that runs now: map, exact-planar or physics (wiper), exact or physics (square-wedge), exact, map or physics (ball)");
   }
   if (scenario.controller.plugin_path.empty()) return;
-  try {  // loading is the only way to know that a plugin works and takes its parameters
-    controllers::load_plugin_controller(scenario.controller.plugin_path, scenario.controller.parameters);
+  // Loading is the only way to know that a plugin works and takes its
+  // parameters. It is loaded where the run will load it: in its own process, a
+  // plugin that crashes or blocks while it is created is a refusal here.
+  try {
+    const controllers::ControllerSpec spec = controller_spec(scenario);
+    controllers::load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
   } catch (const ParameterError& error) {
     const Node* node = find_path(tree, {"controller", "plugin"});
     throw ScenarioError(node ? node->where : tree.where, "controller.plugin", error.what(),

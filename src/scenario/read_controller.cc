@@ -1,7 +1,7 @@
 // The controller section: a built-in checked against the registry (name,
 // plant, every parameter and its range) or a plugin (its file must exist; its
-// parameters are the plugin's to check, when it is loaded), and the constants
-// the controller is told, which default to the plant's true ones.
+// parameters are the plugin's to check, when it is loaded; where it runs), and
+// the constants the controller is told, which default to the plant's true ones.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -130,6 +130,31 @@ std::string read_plugin_path(const MapReader& controller) {
   return file.string();
 }
 
+// Where a plugin runs. A built-in is the program's own code, with no process
+// of its own, and an in-process plugin has no call to time out: a key given
+// there would be silently ignored, so it is refused instead.
+void read_isolation(const MapReader& controller, ControllerSetup& setup) {
+  using controllers::PluginIsolation;
+  if (setup.plugin_path.empty()) {
+    for (const char* key : {"isolation", "call_timeout_s"})
+      controller.refuse(key, "applies only to controller.plugin",
+                        std::string("controller.plugin, or no ") + key + " for a built-in controller");
+    return;
+  }
+  const std::string process = to_string(PluginIsolation::kProcess);
+  const std::string in_process = to_string(PluginIsolation::kInProcess);
+  setup.isolation = controller.choice("isolation", {process, in_process}, process) == in_process
+                        ? PluginIsolation::kInProcess
+                        : PluginIsolation::kProcess;
+  if (setup.isolation == PluginIsolation::kInProcess) {
+    controller.refuse("call_timeout_s", "applies only to isolation: process",
+                      "isolation: process, or no call_timeout_s (an in-process plugin is never timed out)");
+    return;
+  }
+  // The plugin host's own bounds (PluginHostOptions::validate).
+  setup.call_timeout_s = controller.number("call_timeout_s", {0, 3600, kOpen, kClosed, "s"}, setup.call_timeout_s);
+}
+
 void read_estimates(const MapReader& controller, const PlantSpec& plant, ControllerSetup& setup) {
   setup.restitution_estimate =
       controller.number("restitution_estimate", {0, 1, kClosed, kClosed, ""}, plant.restitution);
@@ -153,8 +178,8 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
                                 const ControllerInfo*& info) {
   const MapReader controller(&root.require("controller", "a map with a name (or a plugin) and parameters"),
                              "controller",
-                             {"name", "plugin", "parameters", "tick_s", "restitution_estimate",
-                              "g_estimate_mps2", "theta_estimate_deg"},
+                             {"name", "plugin", "isolation", "call_timeout_s", "parameters", "tick_s",
+                              "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg"},
                              root.where());
   ControllerSetup setup;
   info = nullptr;
@@ -171,6 +196,7 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
     throw ScenarioError(controller.where(), controller.key_path("name"), "missing required key",
                         "a built-in controller (wiper control list) or controller.plugin");
   }
+  read_isolation(controller, setup);
   setup.tick_s = controller.number("tick_s", {0, 0.1, kOpen, kClosed, "s"}, 1e-3);
   read_estimates(controller, plant, setup);
   return setup;

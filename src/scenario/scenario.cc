@@ -103,6 +103,8 @@ controllers::ControllerSpec controller_spec(const Scenario& scenario) {
   spec.name = scenario.controller.name;
   spec.plugin_path = scenario.controller.plugin_path;
   spec.parameters = scenario.controller.parameters;
+  spec.plugin_launch.isolation = scenario.controller.isolation;
+  spec.plugin_launch.host.call_timeout_s = scenario.controller.call_timeout_s;
   spec.reference = scenario.reference;
   return spec;
 }

@@ -15,6 +15,7 @@
 #include "analytic/ball_model.h"
 #include "analytic/planar_model.h"
 #include "analytic/wedge_model.h"
+#include "controllers/plugin_launch.h"
 #include "controllers/registry.h"
 #include "core/control_types.h"
 #include "sensors/impact_sensor.h"
@@ -68,6 +69,11 @@ struct ControllerSetup {
   // declared defaults of the parameters the file did not give are filled in.
   std::map<std::string, std::string> parameters;
   double tick_s = 1e-3;                 // control period
+  // A plugin only: where it runs (controllers/plugin_launch.h) and, in its own
+  // process, how long the plugin host waits for each call. A built-in keeps
+  // these defaults, which mean nothing for it.
+  controllers::PluginIsolation isolation = controllers::PluginIsolation::kProcess;
+  double call_timeout_s = controllers::PluginHostOptions{}.call_timeout_s;
   // The constants the controller is told (it may believe wrong values).
   double restitution_estimate = 0.7;
   double g_estimate_mps2 = 0;

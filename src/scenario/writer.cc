@@ -100,10 +100,16 @@ void write_motors_and_sensor(YAML::Emitter& out, const Scenario& scenario) {
 void write_controller(YAML::Emitter& out, const Scenario& scenario) {
   const ControllerSetup& controller = scenario.controller;
   out << Key << "controller" << Value << YAML::BeginMap;
-  if (controller.plugin_path.empty())
+  if (controller.plugin_path.empty()) {
     out << Key << "name" << Value << controller.name;
-  else
+  } else {
+    // The keys the reader takes only for a plugin, and call_timeout_s only in
+    // its own process: written where they apply, so that the file reads back.
     out << Key << "plugin" << Value << YAML::DoubleQuoted << controller.plugin_path;
+    out << Key << "isolation" << Value << controllers::to_string(controller.isolation);
+    if (controller.isolation == controllers::PluginIsolation::kProcess)
+      out << Key << "call_timeout_s" << Value << number(controller.call_timeout_s);
+  }
   out << Key << "parameters" << Value << YAML::BeginMap;
   for (const auto& [name, text] : controller.parameters) out << Key << name << Value << text;
   out << YAML::EndMap;
