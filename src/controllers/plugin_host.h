@@ -17,9 +17,11 @@
 //                       turns it into RunOutcome::kControllerFault.
 //
 // A non-finite command passes through unchanged: the closed loop refuses it.
-// Every call costs a round trip between processes (about 10-20 us), which
-// the 1 ms control tick affords. The child is forked without exec: call this
-// from a program that has no other threads running plugin code.
+// Every call costs a round trip between processes (about 40 us on the
+// project's shared 2-core machine, against tens of nanoseconds in process:
+// bench/controller_bench.cc), which the 1 ms control tick affords. The child
+// is forked without exec: call this from a program that has no other threads
+// running plugin code. It dies with the program that started it.
 
 #include <map>
 #include <memory>

@@ -1,0 +1,76 @@
+// The cost of one on_tick of an external controller in this process and in
+// the plugin host, where every call is a round trip to a child process: the
+// figure behind controller.isolation's default (docs/performance.md). The
+// plugin is tests/plugins/example_plugin.cc, whose own work (a sine and a
+// cosine per arm) is small, so the difference is the isolation's price.
+//
+//   BM_PluginTick/in_process, /process    each alone
+//   BM_ProcessOverInProcess               both interleaved in the same
+//                                         iterations, so that a change of the
+//                                         machine's load moves both: its
+//                                         counter `ratio` is process / in-process
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+
+#include "controllers/plugin_launch.h"
+
+namespace wiper::controllers {
+namespace {
+
+std::unique_ptr<Controller> example_plugin(PluginIsolation isolation) {
+  PluginLaunch launch;
+  launch.isolation = isolation;
+  auto controller = load_plugin(WIPER_EXAMPLE_PLUGIN, {{"amplitude", "0.15"}, {"omega_radps", "3.4"}}, launch);
+  PlantConstants constants;
+  constants.kind = PlantKind::kWiper;
+  constants.arm_count = 2;
+  controller->reset(constants, 0.0);
+  return controller;
+}
+
+// One on_tick at the next 1 ms tick.
+void tick(Controller& controller, ArmMeasurement& arms, long& count) {
+  arms.t_s = 1e-3 * static_cast<double>(count++);
+  benchmark::DoNotOptimize(controller.on_tick(arms));
+}
+
+void BM_PluginTick(benchmark::State& state, PluginIsolation isolation) {
+  const auto controller = example_plugin(isolation);
+  ArmMeasurement arms;
+  arms.arm_count = 2;
+  long count = 0;
+  for (auto _ : state) tick(*controller, arms, count);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_PluginTick, in_process, PluginIsolation::kInProcess);
+BENCHMARK_CAPTURE(BM_PluginTick, process, PluginIsolation::kProcess);
+
+void BM_ProcessOverInProcess(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kTicks = 1000;  // per isolation and iteration
+  const auto here = example_plugin(PluginIsolation::kInProcess);
+  const auto there = example_plugin(PluginIsolation::kProcess);
+  ArmMeasurement arms;
+  arms.arm_count = 2;
+  long here_count = 0, there_count = 0;
+  double here_s = 0, there_s = 0;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    for (int i = 0; i < kTicks; ++i) tick(*here, arms, here_count);
+    const auto middle = Clock::now();
+    for (int i = 0; i < kTicks; ++i) tick(*there, arms, there_count);
+    here_s += std::chrono::duration<double>(middle - start).count();
+    there_s += std::chrono::duration<double>(Clock::now() - middle).count();
+  }
+  const double ticks = static_cast<double>(state.iterations()) * kTicks;
+  state.counters["in_process_us"] = 1e6 * here_s / ticks;
+  state.counters["process_us"] = 1e6 * there_s / ticks;
+  state.counters["ratio"] = there_s / here_s;
+}
+BENCHMARK(BM_ProcessOverInProcess);
+
+}  // namespace
+}  // namespace wiper::controllers
