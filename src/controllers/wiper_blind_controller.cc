@@ -52,6 +52,19 @@ WiperCommonParameters wiper_common_parameters(const std::string& controller,
   return p;
 }
 
+ControllerInfo wiper_blind_controller_info(const std::string& name, const std::string& summary,
+                                           std::vector<ParameterSpec> own_parameters) {
+  for (ParameterSpec& spec : wiper_common_parameter_specs()) own_parameters.push_back(std::move(spec));
+  ControllerInfo info;
+  info.name = name;
+  info.summary = summary;
+  info.plants = {PlantKind::kWiper};
+  info.parameters = std::move(own_parameters);
+  info.needs_reference = true;
+  info.needs_flight_times = true;
+  return info;
+}
+
 void require_nominal_impact_position(const std::string& controller,
                                      const ReferenceSchedule& reference) {
   for (size_t i = 0; i < reference.segments().size(); ++i)

@@ -32,6 +32,7 @@
 #include "controllers/controller.h"
 #include "controllers/parameters.h"
 #include "controllers/reference.h"
+#include "controllers/registry.h"
 #include "controllers/wiper_period_one.h"
 #include "controllers/wiper_synchroniser.h"
 
@@ -51,6 +52,11 @@ struct WiperCommonParameters {
 std::vector<ParameterSpec> wiper_common_parameter_specs();
 WiperCommonParameters wiper_common_parameters(const std::string& controller,
                                               const ParameterValues& values);
+// A blind Wiper law's registry entry without its create(): the name, summary,
+// its own parameters followed by the common ones, the Wiper plant, and the
+// reference of flight times that every blind law tracks.
+ControllerInfo wiper_blind_controller_info(const std::string& name, const std::string& summary,
+                                           std::vector<ParameterSpec> own_parameters);
 // The Wiper laws aim at impacts on the nominal angle (mu_rho* = 0 of (7.4)).
 void require_nominal_impact_position(const std::string& controller,
                                      const ReferenceSchedule& reference);

@@ -162,27 +162,21 @@ ArmSetpoint WiperFeedback::closed_loop_setpoint(int arm, double t_s) const {
 }  // namespace
 
 void register_wiper_feedback(ControllerRegistry& registry) {
-  std::vector<ParameterSpec> specs = {
-      {"kappa_fb", "", 0.4, 0.0, 1.0,
-       "feedback gain of (7.8): 0 is the open-loop sinusoid re-anchored on the "
-       "predicted impacts, 1 the full observer-based tracking"},
-      {"pattern_feedforward", "", 0.0, 0.0, 1.0,
-       "0: S_dot*, R* of (7.8) at their period-one values (the thesis); 1: the "
-       "reference pattern's own steady rate in the (1 - kappa_fb) term"},
-      {"impact_acceleration_sign", "", -1.0, -1.0, 1.0,
-       "-1: (7.8), the arm decelerating at each closed-loop impact; 1: the accelerating "
-       "branch (-phi* in (7.8)), the same impact rate with the opposite acceleration"},
-  };
-  for (ParameterSpec& spec : wiper_common_parameter_specs()) specs.push_back(std::move(spec));
-  ControllerInfo info;
-  info.name = "wiper_feedback";
-  info.summary =
+  ControllerInfo info = wiper_blind_controller_info(
+      "wiper_feedback",
       "Chapter 7's blind feedback of Wiper: observer (7.3), tracking of reference impact "
-      "times (7.4)-(7.7), smooth sinusoidal actuation (7.8)-(7.9)";
-  info.plants = {PlantKind::kWiper};
-  info.parameters = std::move(specs);
-  info.needs_reference = true;
-  info.needs_flight_times = true;
+      "times (7.4)-(7.7), smooth sinusoidal actuation (7.8)-(7.9)",
+      {
+          {"kappa_fb", "", 0.4, 0.0, 1.0,
+           "feedback gain of (7.8): 0 is the open-loop sinusoid re-anchored on the "
+           "predicted impacts, 1 the full observer-based tracking"},
+          {"pattern_feedforward", "", 0.0, 0.0, 1.0,
+           "0: S_dot*, R* of (7.8) at their period-one values (the thesis); 1: the "
+           "reference pattern's own steady rate in the (1 - kappa_fb) term"},
+          {"impact_acceleration_sign", "", -1.0, -1.0, 1.0,
+           "-1: (7.8), the arm decelerating at each closed-loop impact; 1: the accelerating "
+           "branch (-phi* in (7.8)), the same impact rate with the opposite acceleration"},
+      });
   info.create = [](const ParameterValues& values, const ReferenceSchedule& reference) {
     const WiperCommonParameters common = wiper_common_parameters("wiper_feedback", values);
     require_nominal_impact_position("wiper_feedback", reference);

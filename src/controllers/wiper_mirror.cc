@@ -101,21 +101,15 @@ ArmSetpoint WiperMirror::closed_loop_setpoint(int arm, double t_s) const {
 }  // namespace
 
 void register_wiper_mirror(ControllerRegistry& registry) {
-  std::vector<ParameterSpec> specs = {
-      {"kappa1", "s^2/m^2", 0.05, 0.0, 1.0,
-       "energy gain of the blind mirror law (4.16), on the scaled normal energy "
-       "|Vn^-|^2/2 toward the arm to be hit"},
-  };
-  for (ParameterSpec& spec : wiper_common_parameter_specs()) specs.push_back(std::move(spec));
-  ControllerInfo info;
-  info.name = "wiper_mirror";
-  info.summary =
+  ControllerInfo info = wiper_blind_controller_info(
+      "wiper_mirror",
       "Blind mirror law for Wiper ((4.16) per arm on the observer's (7.3) estimate of the "
-      "puck's distance and normal energy; docs/wiper-mirror-law.md)";
-  info.plants = {PlantKind::kWiper};
-  info.parameters = std::move(specs);
-  info.needs_reference = true;
-  info.needs_flight_times = true;
+      "puck's distance and normal energy; docs/wiper-mirror-law.md)",
+      {
+          {"kappa1", "s^2/m^2", 0.05, 0.0, 1.0,
+           "energy gain of the blind mirror law (4.16), on the scaled normal energy "
+           "|Vn^-|^2/2 toward the arm to be hit"},
+      });
   info.create = [](const ParameterValues& values, const ReferenceSchedule& reference) {
     const WiperCommonParameters common = wiper_common_parameters("wiper_mirror", values);
     require_nominal_impact_position("wiper_mirror", reference);
