@@ -12,10 +12,12 @@ namespace {
 const double kCos45 = std::sqrt(0.5);
 
 // Table frame -> world frame (heights along n_r and n_l), and back: the map is
-// orthogonal and its own inverse up to the sign of x.
+// orthogonal and its own inverse up to the sign of x. It is a reflection
+// (n_r x n_l points into the table), so the world is the table's mirror image
+// and a turn counter-clockwise in one is clockwise in the other.
 Eigen::Vector2d to_world(const Eigen::Vector2d& p) { return {kCos45 * (p.y() - p.x()), kCos45 * (p.x() + p.y())}; }
 Eigen::Vector2d to_table(const Eigen::Vector2d& w) { return {kCos45 * (w.y() - w.x()), kCos45 * (w.x() + w.y())}; }
-ObjectState to_table(const ObjectState& s) { return {to_table(s.position), to_table(s.velocity), s.spin_radps}; }
+ObjectState to_table(const ObjectState& s) { return {to_table(s.position), to_table(s.velocity), -s.spin_radps}; }
 
 const SquareWedgePhysicsConfig& validated(const SquareWedgePhysicsConfig& config) {
   config.validate();
@@ -56,7 +58,7 @@ PlateWorldModel square_wedge_world_model(const SquareWedgePhysicsConfig& c) {
 }
 
 ObjectState square_wedge_world_start(const SquareWedgePhysicsConfig& c) {
-  return {to_world(c.puck_position_m), to_world(c.puck_velocity_mps), c.puck_spin_radps};
+  return {to_world(c.puck_position_m), to_world(c.puck_velocity_mps), -c.puck_spin_radps};
 }
 
 SquareWedgePhysicsPlant::SquareWedgePhysicsPlant(const SquareWedgePhysicsConfig& config)
@@ -109,8 +111,9 @@ PlantStatus SquareWedgePhysicsPlant::advance(double t_end_s, const ArmCommand& c
   for (long k = 0; k < steps && lost_reason_.empty(); ++k) {
     const double yaw_before = world_.object_yaw_rad();
     world_.step(command, t0, fresh);
-    // One step turns the puck by far less than pi: the wrapped difference is the turn.
-    spin_rad_ += std::remainder(world_.object_yaw_rad() - yaw_before, 2.0 * std::numbers::pi);
+    // One step turns the puck by far less than pi: the wrapped difference is
+    // the turn, mirrored back to the table.
+    spin_rad_ -= std::remainder(world_.object_yaw_rad() - yaw_before, 2.0 * std::numbers::pi);
     check_lost();
   }
   for (PlateImpact impact : fresh) {

@@ -40,7 +40,7 @@ class SquareWedgePhysicsPlant final : public Plant {
   SquareWedgePhysicsConfig config_;
   PlateWorld world_;
   std::vector<PlateImpact> records_;
-  double spin_rad_ = 0;  // unwrapped step by step
+  double spin_rad_ = 0;  // in the table frame, unwrapped step by step
   std::string lost_reason_;
   void check_lost();
 };
