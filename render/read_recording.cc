@@ -19,21 +19,21 @@ std::vector<Frame> read_trajectory_csv(const std::filesystem::path& file, const 
   std::vector<Frame> frames;
   while (csv.next_row()) {
     Frame f;
-    f.index = csv.integer(0, 0, kMaxIndex);
+    f.index = csv.integer("frame", 0, kMaxIndex);
     if (f.index != static_cast<int>(frames.size()))
       csv.fail("frame " + std::to_string(f.index), "frame " + std::to_string(frames.size()) + " (frames numbered from 0, in order)");
-    f.t_s = csv.number(1);
+    f.t_s = csv.number("t_s");
     if (!frames.empty() && f.t_s < frames.back().t_s)
       csv.fail("t_s goes back in time", "times that never decrease");
-    f.x_m = csv.number(2);
-    f.y_m = csv.number(3);
-    f.vx_mps = csv.number(4, true);
-    f.vy_mps = csv.number(5, true);
-    f.spin_rad = csv.number(6, true);
-    f.arm[0] = csv.number(7);
-    f.arm[1] = csv.number(8, !two_arms);
-    f.ghost_x_m = csv.number(9, true);
-    f.ghost_y_m = csv.number(10, true);
+    f.x_m = csv.number("x_m");
+    f.y_m = csv.number("y_m");
+    f.vx_mps = csv.number("vx_mps", true);
+    f.vy_mps = csv.number("vy_mps", true);
+    f.spin_rad = csv.number("spin_rad", true);
+    f.arm[0] = csv.number("arm0");
+    f.arm[1] = csv.number("arm1", !two_arms);
+    f.ghost_x_m = csv.number("ghost_x_m", true);
+    f.ghost_y_m = csv.number("ghost_y_m", true);
     frames.push_back(f);
   }
   if (frames.empty()) csv.fail("no frames", "at least one row after the header");
@@ -44,24 +44,22 @@ std::vector<Frame> read_trajectory_csv(const std::filesystem::path& file, const 
 }
 
 std::vector<RecordedImpact> read_impacts_csv(const std::filesystem::path& file, const std::string& display) {
-  CsvReader csv(file, display,
-                {"source", "k", "t_s", "arm", "contact_position_m", "normal_velocity_before_mps",
-                 "normal_velocity_after_mps", "arm_position", "arm_velocity"});
+  // Only the columns drawn: the object's states (docs/recording.md) are not.
+  CsvReader csv(file, display, {"source", "k", "t_s", "arm", "contact_position_m"});
   std::vector<RecordedImpact> impacts;
   while (csv.next_row()) {
-    const std::string_view source = csv.text(0);
+    const std::string_view source = csv.text("source");
     if (source == "measured") continue;
     if (source != "true") csv.fail("source \"" + std::string(source.substr(0, 20)) + "\"", "true or measured");
     RecordedImpact impact;
-    impact.k = csv.integer(1, 1, kMaxIndex);
+    impact.k = csv.integer("k", 1, kMaxIndex);
     if (impact.k != static_cast<int>(impacts.size()) + 1)
       csv.fail("true impact k = " + std::to_string(impact.k), "k = " + std::to_string(impacts.size() + 1));
-    impact.t_s = csv.number(2);
+    impact.t_s = csv.number("t_s");
     if (!impacts.empty() && impact.t_s < impacts.back().t_s)
       csv.fail("t_s goes back in time", "true impacts in time order");
-    impact.arm = csv.integer(3, 0, 1);
-    impact.contact_position_m = csv.number(4, true);
-    for (size_t column = 5; column < 9; ++column) csv.number(column, true);
+    impact.arm = csv.integer("arm", 0, 1);
+    impact.contact_position_m = csv.number("contact_position_m", true);
     impacts.push_back(impact);
   }
   return impacts;
@@ -71,12 +69,12 @@ std::vector<double> read_reference_csv(const std::filesystem::path& file, const 
   CsvReader csv(file, display, {"k", "reference_flight_s"});
   std::vector<double> flights;  // [k - 1]
   while (csv.next_row()) {
-    const int k = csv.integer(0, 1, kMaxIndex);
+    const int k = csv.integer("k", 1, kMaxIndex);
     if (!flights.empty() && k != static_cast<int>(flights.size()) + 1)
       csv.fail("k = " + std::to_string(k), "k = " + std::to_string(flights.size() + 1) + " (one row per impact, in order)");
     // The first row may start anywhere (k = 2 by docs/recording.md: the first impact ends no flight).
     flights.resize(static_cast<size_t>(k) - 1, NAN);
-    flights.push_back(csv.number(1, true));
+    flights.push_back(csv.number("reference_flight_s", true));
   }
   return flights;
 }

@@ -31,7 +31,7 @@ TEST_F(RenderCli, MalformedRecordingExitsWithTwoAndItsLocation) {
   std::ofstream(dir_ / "impacts.csv") << "source,k,t_s\n";
   const CommandResult r = run_wiper("render " + dir_.string() + " --out " + (dir_ / "v.mp4").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("impacts.csv:1: the header is \"source,k,t_s\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("impacts.csv:1: the header is \"source,k,t_s\", without arm"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "v.mp4"));
 }
 

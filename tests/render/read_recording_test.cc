@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "render/read_recording.h"
 #include "render/recording_error.h"
@@ -129,11 +130,62 @@ TEST_F(ReadRecording, WrongValueGivesTheLineOfItsKeyAndTheRange) {
   EXPECT_NE(message.find("recording.json:3: version: is 2"), std::string::npos) << message;
 }
 
-TEST_F(ReadRecording, TrajectoryHeaderMustBeTheDocumentedOne) {
+TEST_F(ReadRecording, TrajectoryHeaderMustNameTheDocumentedColumns) {
   overwrite("trajectory.csv", replaced(run_.trajectory_csv(), "spin_rad", "spin"));
-  const std::string message = error_of_reading();
+  std::string message = error_of_reading();
+  EXPECT_NE(message.find("trajectory.csv:1: the header is \"frame,t_s"), std::string::npos) << message;
+  EXPECT_NE(message.find(", without spin_rad; expected a header naming frame,t_s,x_m,y_m"), std::string::npos)
+      << message;
+  overwrite("trajectory.csv", replaced(run_.trajectory_csv(), "ghost_y_m", "x_m"));
+  message = error_of_reading();
   EXPECT_NE(message.find("trajectory.csv:1: the header is"), std::string::npos) << message;
-  EXPECT_NE(message.find("expected the header frame,t_s,x_m,y_m"), std::string::npos) << message;
+  EXPECT_NE(message.find(", with x_m twice"), std::string::npos) << message;
+}
+
+// Columns are found by name: a file with the columns in another order, or with
+// more of them, or the impacts.csv of the first format (without the object's
+// states), reads the same.
+TEST_F(ReadRecording, ColumnsAreFoundByNameInAnyOrder) {
+  const auto swapped = [](const std::string& text, size_t a, size_t b) {
+    std::istringstream in(text);
+    std::string out, line;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+      if (!line.empty() && line.back() == ',') cells.emplace_back();
+      std::swap(cells.at(a), cells.at(b));
+      for (size_t i = 0; i < cells.size(); ++i) out.append(i ? "," : "").append(cells[i]);
+      out.append(",extra\n");
+    }
+    return out;
+  };
+  const Recording expected = read_recording(dir_);
+  overwrite("trajectory.csv", swapped(run_.trajectory_csv(), 2, 9));   // x_m and ghost_x_m
+  overwrite("impacts.csv", swapped(run_.impacts_csv(), 2, 4));         // t_s and contact_position_m
+  Recording r = read_recording(dir_);
+  ASSERT_EQ(r.frames.size(), expected.frames.size());
+  for (size_t f = 0; f < r.frames.size(); ++f) {
+    EXPECT_EQ(r.frames[f].x_m, expected.frames[f].x_m);
+    EXPECT_EQ(r.frames[f].ghost_x_m, expected.frames[f].ghost_x_m);
+  }
+  ASSERT_EQ(r.impacts.size(), expected.impacts.size());
+  for (size_t i = 0; i < r.impacts.size(); ++i) {
+    EXPECT_EQ(r.impacts[i].t_s, expected.impacts[i].t_s);
+    EXPECT_EQ(r.impacts[i].contact_position_m, expected.impacts[i].contact_position_m);
+  }
+  // The first format: the nine columns before the object's states.
+  std::istringstream in(run_.impacts_csv());
+  std::string first_format, line;
+  while (std::getline(in, line)) {
+    size_t cut = 0;
+    for (int commas = 0; commas < 9; ++commas) cut = line.find(',', cut) + 1;
+    first_format.append(line.substr(0, cut - 1)).append("\n");
+  }
+  overwrite("impacts.csv", first_format);
+  r = read_recording(dir_);
+  ASSERT_EQ(r.impacts.size(), expected.impacts.size());
+  EXPECT_EQ(r.impacts[1].t_s, expected.impacts[1].t_s);
 }
 
 TEST_F(ReadRecording, BadNumberGivesLineAndColumn) {

@@ -76,17 +76,20 @@ struct SyntheticRun {
   std::string impacts_csv() const {
     std::string text =
         "source,k,t_s,arm,contact_position_m,normal_velocity_before_mps,normal_velocity_after_mps,arm_position,"
-        "arm_velocity\n";
+        "arm_velocity,x_m,y_m,vx_before_mps,vy_before_mps,spin_before_radps,vx_after_mps,vy_after_mps,"
+        "spin_after_radps\n";
     int k = 0;
     for (const Impact& i : impacts) {
       char row[256];
-      std::snprintf(row, sizeof row, "true,%d,%.17g,%d,%.17g,-0.5,0.35,0,0\n", ++k, i.t_s, i.arm, i.contact_m);
+      std::snprintf(row, sizeof row, "true,%d,%.17g,%d,%.17g,-0.5,0.35,0,0,0.1,0.5,0.2,-0.4,0,-0.1,0.3,1.5\n", ++k,
+                    i.t_s, i.arm, i.contact_m);
       text.append(row);
     }
     k = 0;
     for (const Impact& i : impacts) {
-      char row[128];
-      std::snprintf(row, sizeof row, "measured,%d,%.17g,%d,nan,nan,nan,nan,nan\n", ++k, i.t_s + 0.001, i.arm);
+      char row[160];
+      std::snprintf(row, sizeof row, "measured,%d,%.17g,%d,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan,nan\n", ++k,
+                    i.t_s + 0.001, i.arm);
       text.append(row);
     }
     return text;
