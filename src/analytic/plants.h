@@ -19,6 +19,7 @@
 //                      (6.2)-(6.5) in the fixed wedge, the impact rule on the arm
 //                      at its commanded angle and rate
 
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,16 @@
 #include "core/plant.h"
 
 namespace wiper::analytic {
+
+// Ground truth of one impact with the object's state just before and after it,
+// in the plant's snapshot frame (core/plant.h): what a recorder writes beside
+// the TrueImpact. The analytic objects never turn (a point, or the planar
+// model's frictionless disc), so there is no spin to record.
+struct ObjectImpact {
+  TrueImpact truth;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the centre at the impact [m]
+  Eigen::Vector2d velocity_before = Eigen::Vector2d::Zero(), velocity_after = Eigen::Vector2d::Zero();  // [m/s]
+};
 
 enum class BallDynamicsKind { kExact, kMap };
 
@@ -50,11 +61,18 @@ class BallPlant final : public Plant {
   ArmMeasurement measure_arms() const override;
   PlantStatus advance(double t_end_s, const ArmCommand& command,
                       std::vector<TrueImpact>& impacts) override;
+  // advance(), also appending each impact with the ball's state (x = 0, y the
+  // height) to `records`; none with the map, whose ball flies back to the
+  // height it left wherever the paddle is, so it has no place at the impact.
+  PlantStatus advance_recording(double t_end_s, const ArmCommand& command, std::vector<TrueImpact>& impacts,
+                                std::vector<ObjectImpact>& records);
   std::string lost_reason() const override { return lost_reason_; }
   PlantSnapshot snapshot() const override;
   // Ground truth for tests and recorders (never for controllers).
   BallState flight_origin() const { return origin_; }
   bool ball_resting() const { return resting_; }
+  // Every impact advance() has found, with the ball's state (exact dynamics only).
+  const std::vector<ObjectImpact>& impact_records() const { return records_; }
 
  private:
   BallPlantConfig config_;
@@ -63,6 +81,7 @@ class BallPlant final : public Plant {
   BallState origin_;     // the ball's last impact (or throw): t, height, velocity
   bool resting_ = false; // the ball lies on the paddle and moves with it
   std::string lost_reason_;
+  std::vector<ObjectImpact> records_;
 };
 
 struct SquareWedgePlantConfig {
@@ -85,10 +104,13 @@ class SquareWedgePlant final : public Plant {
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override;
   PlantSnapshot snapshot() const override;
+  // Every impact with the puck's state in the table frame (the snapshot's).
+  const std::vector<ObjectImpact>& impact_records() const { return records_; }
 
  private:
   SquareWedgePlantConfig config_;
   std::unique_ptr<BallPlant> axes_[2];
+  std::vector<ObjectImpact> records_;
 };
 
 struct WiperMapPlantConfig {
@@ -142,6 +164,8 @@ class PlanarPlant final : public Plant {
   // velocity just before that impact.
   const PlanarState& last_impact() const { return state_; }
   const Eigen::Vector2d& velocity_before_last_impact() const { return velocity_before_; }
+  // Every impact with the puck's state.
+  const std::vector<ObjectImpact>& impact_records() const { return records_; }
 
  private:
   PlanarPlantConfig config_;
@@ -150,6 +174,7 @@ class PlanarPlant final : public Plant {
   PlanarState state_;
   Eigen::Vector2d velocity_before_ = Eigen::Vector2d::Zero();
   std::string lost_reason_;
+  std::vector<ObjectImpact> records_;
 };
 
 }  // namespace wiper::analytic

@@ -11,6 +11,20 @@
 
 namespace wiper::analytic {
 
+namespace {
+
+// Each axis is an edge's inward normal from the vertex, n_right = (-c, c) and
+// n_left = (c, c) with c = cos 45 deg: a point of the table is the sum of its
+// two heights along their normals. `own` is the height (or rate) along
+// `axis`'s normal, `other` along the other edge's.
+Eigen::Vector2d to_table(int axis, double own, double other) {
+  const double c = std::sqrt(0.5);
+  const double right = axis == 0 ? own : other, left = axis == 0 ? other : own;
+  return {c * (left - right), c * (left + right)};
+}
+
+}  // namespace
+
 SquareWedgePlant::SquareWedgePlant(const SquareWedgePlantConfig& config) : config_(config) {
   for (int axis = 0; axis < 2; ++axis) {
     BallPlantConfig ball;
@@ -47,17 +61,51 @@ ArmMeasurement SquareWedgePlant::measure_arms() const {
 
 PlantStatus SquareWedgePlant::advance(double t_end_s, const ArmCommand& command,
                                       std::vector<TrueImpact>& impacts) {
-  const size_t first = impacts.size();
+  const size_t first = impacts.size(), first_record = records_.size();
+  // Each axis as it was at the tick's start: advanced alone to an impact on the
+  // other axis, a copy gives its height and rate at that instant.
+  const BallPlant start[2] = {*axes_[0], *axes_[1]};
+  ArmCommand single[2];
+  std::vector<ObjectImpact> axis_records[2];
   PlantStatus status = PlantStatus::kRunning;
   for (int axis = 0; axis < 2; ++axis) {
-    ArmCommand single;
-    single.arms[0] = command.arms[axis];
+    single[axis].arms[0] = command.arms[axis];
     const size_t before = impacts.size();
-    if (axes_[axis]->advance(t_end_s, single, impacts) == PlantStatus::kLost) status = PlantStatus::kLost;
+    if (axes_[axis]->advance_recording(t_end_s, single[axis], impacts, axis_records[axis]) == PlantStatus::kLost)
+      status = PlantStatus::kLost;
     for (size_t i = before; i < impacts.size(); ++i) impacts[i].arm = axis;
   }
-  std::stable_sort(impacts.begin() + static_cast<std::ptrdiff_t>(first), impacts.end(),
-                   [](const TrueImpact& a, const TrueImpact& b) { return a.t_s < b.t_s; });
+  const auto by_time = [](const TrueImpact& a, const TrueImpact& b) { return a.t_s < b.t_s; };
+  std::stable_sort(impacts.begin() + static_cast<std::ptrdiff_t>(first), impacts.end(), by_time);
+  for (int axis = 0; axis < 2; ++axis) {
+    const int other = 1 - axis;
+    for (ObjectImpact record : axis_records[axis]) {
+      // The other axis along its normal at this instant: its own impact then
+      // (the puck at the vertex meets both edges at once), or its flight.
+      const auto same_instant = std::find_if(axis_records[other].begin(), axis_records[other].end(),
+                                             [&record](const ObjectImpact& o) { return o.truth.t_s == record.truth.t_s; });
+      double height = 0, rate_before = 0, rate_after = 0;
+      if (same_instant != axis_records[other].end()) {
+        height = same_instant->position.y();
+        rate_before = same_instant->velocity_before.y();
+        rate_after = same_instant->velocity_after.y();
+      } else {
+        BallPlant flown = start[other];
+        std::vector<TrueImpact> ignored;
+        flown.advance(record.truth.t_s, single[other], ignored);
+        const PlantSnapshot o = flown.snapshot();
+        height = o.y_m;
+        rate_before = rate_after = o.vy_mps;
+      }
+      record.truth.arm = axis;
+      record.position = to_table(axis, record.position.y(), height);
+      record.velocity_before = to_table(axis, record.velocity_before.y(), rate_before);
+      record.velocity_after = to_table(axis, record.velocity_after.y(), rate_after);
+      records_.push_back(record);
+    }
+  }
+  std::stable_sort(records_.begin() + static_cast<std::ptrdiff_t>(first_record), records_.end(),
+                   [&by_time](const ObjectImpact& a, const ObjectImpact& b) { return by_time(a.truth, b.truth); });
   return status;
 }
 
@@ -69,20 +117,17 @@ std::string SquareWedgePlant::lost_reason() const {
   return {};
 }
 
-// Each axis is an edge's inward normal from the vertex, n_right = (-c, c) and
-// n_left = (c, c) with c = cos 45 deg: the centre is the sum of the two heights
-// along their normals.
 PlantSnapshot SquareWedgePlant::snapshot() const {
-  const double c = std::sqrt(0.5);
   const PlantSnapshot right = axes_[0]->snapshot(), left = axes_[1]->snapshot();
   PlantSnapshot snapshot;
   snapshot.t_s = right.t_s;
   snapshot.arm_count = 2;
   snapshot.arm_position = {right.arm_position[0], left.arm_position[0]};
-  snapshot.x_m = c * (left.y_m - right.y_m);
-  snapshot.y_m = c * (left.y_m + right.y_m);
-  snapshot.vx_mps = c * (left.vy_mps - right.vy_mps);
-  snapshot.vy_mps = c * (left.vy_mps + right.vy_mps);
+  const Eigen::Vector2d position = to_table(0, right.y_m, left.y_m), velocity = to_table(0, right.vy_mps, left.vy_mps);
+  snapshot.x_m = position.x();
+  snapshot.y_m = position.y();
+  snapshot.vx_mps = velocity.x();
+  snapshot.vy_mps = velocity.y();
   return snapshot;
 }
 

@@ -26,19 +26,37 @@ bool wants(const scenario::Scenario& s, OutputItem item) {
 Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 Json pair_or_null(const double (&values)[2]) { return Json::array({number_or_null(values[0]), number_or_null(values[1])}); }
 
-std::string impacts_csv(const run::ClosedLoopResult& result, bool true_rows, bool measured_rows) {
+// One layout for every plant (docs/recording.md): the object's state where the
+// plant recorded it for this impact, nan where not (the maps, measured rows).
+std::string impacts_csv(const ScenarioRun& run, bool true_rows, bool measured_rows) {
   report::CsvTable table({"source", "k", "t_s", "arm", "contact_position_m", "normal_velocity_before_mps",
-                          "normal_velocity_after_mps", "arm_position", "arm_velocity"},
+                          "normal_velocity_after_mps", "arm_position", "arm_velocity", "x_m", "y_m", "vx_before_mps",
+                          "vy_before_mps", "spin_before_radps", "vx_after_mps", "vy_after_mps", "spin_after_radps"},
                          "nan");
-  int k = 0;
-  if (true_rows)
-    for (const TrueImpact& i : result.true_impacts)
-      table.add_row().add("true").add(++k).add(i.t_s).add(i.arm).add(i.contact_position)
+  const auto add_states = [](report::CsvTable::Row& row, const ImpactStates* s) {
+    const double unknown = NAN;
+    row.add(s ? s->x_m : unknown).add(s ? s->y_m : unknown).add(s ? s->vx_before : unknown)
+        .add(s ? s->vy_before : unknown).add(s ? s->spin_before : unknown).add(s ? s->vx_after : unknown)
+        .add(s ? s->vy_after : unknown).add(s ? s->spin_after : unknown);
+  };
+  const std::vector<TrueImpact>& impacts = run.result.true_impacts;
+  if (true_rows) {
+    const std::vector<const ImpactStates*> states = states_by_impact(impacts, run.impact_states);
+    for (std::size_t k = 0; k < impacts.size(); ++k) {
+      const TrueImpact& i = impacts[k];
+      report::CsvTable::Row& row = table.add_row();
+      row.add("true").add(static_cast<int>(k + 1)).add(i.t_s).add(i.arm).add(i.contact_position)
           .add(i.normal_velocity_before).add(i.normal_velocity_after).add(i.arm_position).add(i.arm_velocity);
-  k = 0;
+      add_states(row, states[k]);
+    }
+  }
+  int k = 0;
   if (measured_rows)
-    for (const ImpactEvent& e : result.measured_impacts)
-      table.add_row().add("measured").add(++k).add(e.t_s).add(e.arm).add(NAN).add(NAN).add(NAN).add(NAN).add(NAN);
+    for (const ImpactEvent& e : run.result.measured_impacts) {
+      report::CsvTable::Row& row = table.add_row();
+      row.add("measured").add(++k).add(e.t_s).add(e.arm).add(NAN).add(NAN).add(NAN).add(NAN).add(NAN);
+      add_states(row, nullptr);
+    }
   return table.to_string();
 }
 
@@ -134,7 +152,7 @@ void write_run_directory(const ScenarioRun& run, const std::filesystem::path& di
   report::write_file_atomically(dir / "scenario.yaml", scenario::to_yaml(s));
   const bool true_rows = wants(s, OutputItem::kImpacts), measured_rows = wants(s, OutputItem::kDetections);
   if (true_rows || measured_rows)
-    report::write_file_atomically(dir / "impacts.csv", impacts_csv(run.result, true_rows, measured_rows));
+    report::write_file_atomically(dir / "impacts.csv", impacts_csv(run, true_rows, measured_rows));
   const bool trajectory = wants(s, OutputItem::kTrajectory) && !run.frames.empty();
   if (trajectory) {
     report::write_file_atomically(dir / "trajectory.csv", trajectory_csv(run));

@@ -9,7 +9,9 @@ namespace wiper::runner {
 
 namespace {
 
-const char* kDataSettings = "set datafile separator comma\nset datafile missing 'nan'";
+// The first line of each file names its columns: the plots look them up by
+// name (docs/recording.md), so files may gain columns.
+const char* kDataSettings = "set datafile separator comma\nset datafile missing 'nan'\nset datafile columnheaders";
 
 // A horizontal line at `value` across the plot, or nothing when it is NaN.
 std::string level(double value, const std::string& title, const std::string& colour) {
@@ -26,10 +28,11 @@ void draw_flights(const std::filesystem::path& dir, const ScenarioRun& run, bool
   figure.settings = {kDataSettings, "set key outside bottom center horizontal"};
   // The flight ending at true impact k is t_k - t_(k-1): rows are in k order.
   std::string plot =
-      "prev = NaN\nplot 'impacts.csv' skip 1 using 2:(strcol(1) eq 'true' ? (d = $3 - prev, prev = $3, d) : 1/0) "
+      "prev = NaN\nplot 'impacts.csv' using \"k\":(strcol(\"source\") eq 'true' ? "
+      "(d = column(\"t_s\") - prev, prev = column(\"t_s\"), d) : 1/0) "
       "with points pt 7 ps 0.6 lc rgb 'black' title 'simulated'";
   if (reference)
-    plot.append(", 'reference.csv' skip 1 using 1:2 with steps lc rgb '#d62728' title 'reference'");
+    plot.append(", 'reference.csv' using \"k\":\"reference_flight_s\" with steps lc rgb '#d62728' title 'reference'");
   const SteadyState& st = run.steady;
   const bool two_flights = std::isfinite(st.predicted_flight_after_s[0]) && std::isfinite(st.predicted_flight_after_s[1]) &&
                            std::abs(st.predicted_flight_after_s[0] - st.predicted_flight_after_s[1]) > 1e-9;
@@ -52,12 +55,15 @@ void draw_positions(const std::filesystem::path& dir, const ScenarioRun& run) {
   figure.settings = {kDataSettings, "set key outside bottom center horizontal"};
   const bool ball = run.scenario.plant.kind == PlantKind::kBall;
   // The ball's column is the paddle's position at the impact.
-  const std::string column = ball ? "8" : "5";
-  std::string plot = "plot 'impacts.csv' skip 1 using 2:(strcol(1) eq 'true' && $4 == 0 ? $" + column +
-                     " : 1/0) with points pt 7 ps 0.6 lc rgb '#1f77b4' title '" + (ball ? "paddle" : "right arm") + "'";
-  if (!ball)
-    plot.append(", 'impacts.csv' skip 1 using 2:(strcol(1) eq 'true' && $4 == 1 ? $5 : 1/0) with points pt 5 "
-                "ps 0.6 lc rgb '#2ca02c' title 'left arm'");
+  const std::string column = ball ? "arm_position" : "contact_position_m";
+  const auto on_arm = [&column](const char* arm) {
+    return std::string("'impacts.csv' using \"k\":(strcol(\"source\") eq 'true' && column(\"arm\") == ")
+        .append(arm).append(" ? column(\"").append(column).append("\") : 1/0)");
+  };
+  std::string plot = "plot ";
+  plot.append(on_arm("0")).append(" with points pt 7 ps 0.6 lc rgb '#1f77b4' title '")
+      .append(ball ? "paddle" : "right arm").append("'");
+  if (!ball) plot.append(", ").append(on_arm("1")).append(" with points pt 5 ps 0.6 lc rgb '#2ca02c' title 'left arm'");
   plot.append(level(run.steady.predicted_position_m[0], ball ? "orbit" : "orbit: right", "#1f77b4"));
   if (!ball) plot.append(level(run.steady.predicted_position_m[1], "orbit: left", "#2ca02c"));
   figure.plot_command = plot;
@@ -73,9 +79,11 @@ void draw_arms(const std::filesystem::path& dir, const ScenarioRun& run) {
   figure.y_label = wiper ? "arm rotation [deg]" : "position along the normal [m]";
   figure.settings = {kDataSettings, "set key outside bottom center horizontal"};
   const std::string scale = wiper ? "*180/pi" : "";
-  std::string plot = "plot 'trajectory.csv' skip 1 using 2:($8" + scale + ") with lines lc rgb '#1f77b4' title '" +
-                     (ball ? "paddle" : "right arm") + "'";
-  if (!ball) plot.append(", 'trajectory.csv' skip 1 using 2:($9" + scale + ") with lines lc rgb '#2ca02c' title 'left arm'");
+  std::string plot = "plot 'trajectory.csv' using \"t_s\":(column(\"arm0\")";
+  plot.append(scale).append(") with lines lc rgb '#1f77b4' title '").append(ball ? "paddle" : "right arm").append("'");
+  if (!ball)
+    plot.append(", 'trajectory.csv' using \"t_s\":(column(\"arm1\")")
+        .append(scale).append(") with lines lc rgb '#2ca02c' title 'left arm'");
   figure.plot_command = plot;
   report::render_figure(figure, dir, "arms");
 }

@@ -5,7 +5,6 @@
 
 #include "analytic/plants.h"
 #include "controllers/registry.h"
-#include "physics/physics_plant.h"
 #include "runner/plant_builder.h"
 #include "runner/recording_plant.h"
 #include "runner/steady_state.h"
@@ -31,23 +30,6 @@ std::unique_ptr<Plant> shadow_plant(const scenario::Scenario& s, controllers::Co
 
 // Done / total, clamped to [0, 1].
 double fraction_of(double done, double total) { return total > 0 ? std::clamp(done / total, 0.0, 1.0) : 0.0; }
-
-ImpactStates impact_states_of(const physics::PhysicsImpact& impact) {
-  ImpactStates states;
-  states.t_s = impact.truth.t_s;
-  states.arm = impact.truth.arm;
-  states.x_m = impact.after.position.x();
-  states.y_m = impact.after.position.y();
-  states.vx_before = impact.before.velocity.x();
-  states.vy_before = impact.before.velocity.y();
-  states.spin_before = impact.before.spin_radps;
-  states.vx_after = impact.after.velocity.x();
-  states.vy_after = impact.after.velocity.y();
-  states.spin_after = impact.after.spin_radps;
-  states.arm_position = impact.truth.arm_position;
-  states.arm_velocity = impact.truth.arm_velocity;
-  return states;
-}
 
 }  // namespace
 
@@ -97,8 +79,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   recorder.finish();
   out.frames = recorder.frames();
   out.ghost = recorder.ghost();
-  if (const auto* physics = dynamic_cast<const physics::PhysicsPlant*>(plant.get()))
-    for (const physics::PhysicsImpact& impact : physics->impact_records()) out.impact_states.push_back(impact_states_of(impact));
+  out.impact_states = recorded_impact_states(*plant);
   out.steady = steady_state(s, out.result.true_impacts);
   out.verdict = verdict(out.result, out.steady);
   if (options.progress) options.progress(1.0);

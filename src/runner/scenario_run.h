@@ -7,8 +7,8 @@
 //   input   a loaded Scenario (scenario/loader.h), options
 //   output  ScenarioRun: the loop's result (outcome, reason, true and measured
 //           impacts), the frames at output.frame_rate_hz, the ghost (a shadow
-//           analytic plant driven by the same commands), the physics plant's
-//           full impact records, and the summary figures
+//           analytic plant driven by the same commands), the object's state
+//           at each impact where the plant knows it, and the summary figures
 
 #include <cmath>
 #include <functional>
@@ -18,6 +18,7 @@
 
 #include "core/plant.h"
 #include "run/closed_loop.h"
+#include "runner/impact_states.h"
 #include "scenario/scenario.h"
 
 namespace wiper::runner {
@@ -27,17 +28,6 @@ struct ScenarioRunOptions {
   // Called with the fraction of the run done (by time or impacts, whichever is
   // further), at most a few hundred times per run; for progress bars.
   std::function<void(double fraction)> progress;
-};
-
-// The puck's full state at one true impact, where the plant knows it (physics
-// backend): the input of compare's one-step predictions.
-struct ImpactStates {
-  double t_s = 0;
-  int arm = 0;
-  double x_m = 0, y_m = 0;                   // the centre at the impact
-  double vx_before = 0, vy_before = 0, spin_before = 0;
-  double vx_after = 0, vy_after = 0, spin_after = 0;
-  double arm_position = 0, arm_velocity = 0;
 };
 
 // The figures of summary.json's "steady_state" (the last quarter of the run).
@@ -65,7 +55,9 @@ struct ScenarioRun {
   std::vector<PlantSnapshot> frames;          // empty unless record_frames
   std::string ghost_kind = "none";            // "map", "exact-planar" or "none"
   std::vector<std::optional<PlantSnapshot>> ghost;  // one per frame; empty once the shadow is lost
-  std::vector<ImpactStates> impact_states;    // the physics backend only
+  // The plant's records of the object's state at its impacts (impact_states.h);
+  // match them to result.true_impacts with states_by_impact.
+  std::vector<ImpactStates> impact_states;
   SteadyState steady;
   // Classification for sweeps: "stabilised" when each edge's flights in the
   // steady window spread by less than 1e-3 of their mean, "lost", "fault",

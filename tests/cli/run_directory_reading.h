@@ -3,10 +3,10 @@
 // paths and the true impacts of impacts.csv.
 
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "../csv_columns.h"
 #include "run_wiper.h"
 
 namespace wiper::test {
@@ -22,16 +22,12 @@ struct Impact {
 
 // The true impacts of a run directory's impacts.csv.
 inline std::vector<Impact> true_impacts(const std::filesystem::path& dir) {
-  std::istringstream csv(read_text(dir / "impacts.csv"));
-  std::string line;
-  std::getline(csv, line);  // header
+  const CsvColumns csv(read_text(dir / "impacts.csv"));
   std::vector<Impact> impacts;
-  while (std::getline(csv, line)) {
-    if (line.rfind("true,", 0) != 0) continue;
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    impacts.push_back({std::stod(cells[2]), std::stod(cells[4]), std::stoi(cells[3])});
+  for (size_t row = 0; row < csv.size(); ++row) {
+    if (csv.text(row, "source") != "true") continue;
+    impacts.push_back({csv.number(row, "t_s"), csv.number(row, "contact_position_m"),
+                       std::stoi(csv.text(row, "arm"))});
   }
   return impacts;
 }
