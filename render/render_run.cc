@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 #include <optional>
 
 #include "core/parameter_error.h"
@@ -11,9 +10,9 @@
 #include "render/ffmpeg_encoder.h"
 #include "render/frame_renderer.h"
 #include "render/png_writer.h"
-#include "render/progress_bar.h"
 #include "render/read_recording.h"
 #include "report/atomic_file.h"
+#include "report/progress_bar.h"
 
 namespace wiper::render {
 
@@ -53,6 +52,19 @@ std::vector<int> output_frames(const Recording& recording, double fps) {
   return frames;
 }
 
+namespace {
+
+// The progress line's detail: "900/1801 frames, 61.0 frames/s".
+std::string frames_done(size_t done, size_t total, std::chrono::steady_clock::time_point start) {
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  char text[96];
+  std::snprintf(text, sizeof text, "%zu/%zu frames, %.1f frames/s", done, total,
+                seconds > 0 ? static_cast<double>(done) / seconds : 0.0);
+  return text;
+}
+
+}  // namespace
+
 RenderSummary render_run_directory(const std::filesystem::path& run_directory, const RenderOptions& options) {
   validate(options);
   const auto start = std::chrono::steady_clock::now();
@@ -67,7 +79,8 @@ RenderSummary render_run_directory(const std::filesystem::path& run_directory, c
     if (options.video.has_parent_path()) report::ensure_directory(options.video.parent_path());
     encoder.emplace(EncoderOptions{options.video, options.width, options.height, fps, options.ffmpeg});
   }
-  ProgressBar progress(std::cerr, static_cast<int>(frames.size()), options.progress);
+  report::ProgressBar progress("render", options.progress);
+  const auto rendering_start = std::chrono::steady_clock::now();
   Image image;
   for (size_t i = 0; i < frames.size(); ++i) {
     renderer.render(frames[i], image);
@@ -77,7 +90,9 @@ RenderSummary render_run_directory(const std::filesystem::path& run_directory, c
       std::snprintf(name, sizeof name, "frame_%06zu.png", i);
       write_png(options.frames_dir / name, image);
     }
-    progress.update(static_cast<int>(i + 1));
+    if (options.progress)
+      progress.update(static_cast<double>(i + 1) / static_cast<double>(frames.size()),
+                      frames_done(i + 1, frames.size(), rendering_start));
   }
   if (encoder) encoder->finish();
   progress.finish();

@@ -45,6 +45,7 @@ foreach(source ${run_tests})
   wiper_add_test(run_${stem} LABEL unit SOURCES ${source} LIBS wiper_run wiper_analytic wiper_report)
 endforeach()
 
+add_subdirectory(report)
 add_subdirectory(cli)
 add_subdirectory(physics)
 add_subdirectory(scenario)

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
 #include "render/camera.h"
 #include "render/render_run.h"
+#include "report/progress_bar.h"
 
 namespace wiper::cli {
 
@@ -38,7 +38,7 @@ void parse_size(const std::string& text, render::RenderOptions& options) {
 int run_render(RenderRequest& request) {
   parse_size(request.size, request.options);
   request.options.antialiasing = render::antialiasing_from_string(request.antialias);
-  request.options.progress = !request.quiet && ::isatty(STDERR_FILENO);
+  request.options.progress = !request.quiet && report::ProgressBar::stderr_is_terminal();
   const render::RenderSummary summary = render::render_run_directory(request.run_dir, request.options);
   char line[160];
   std::snprintf(line, sizeof line, "rendered %d frames (%.3f s of video at %s frames/s) in %.1f s", summary.frames,
