@@ -21,7 +21,7 @@ ScenarioRun run_period_one(int sign, double jitter_s, int seed) {
                        "initial.orbit.perturbation=0.05", "stop.impacts=1000",
                        "controller.parameters.impact_acceleration_sign=" + std::to_string(sign),
                        "sensor.jitter_s=" + std::to_string(jitter_s), "seed=" + std::to_string(seed)};
-  return run_scenario(scenario::load_scenario(WIPER_SOURCE_DIR "/scenarios/wiper_chapter7_closed_loop.yaml", options));
+  return run_scenario(scenario::load_scenario(WIPER_SCENARIO_DIR "/wiper_chapter7_closed_loop.yaml", options));
 }
 
 double spread(const ScenarioRun& run) { return run.steady.flight_std_s; }

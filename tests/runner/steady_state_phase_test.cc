@@ -18,7 +18,7 @@ TEST(SteadyStatePhase, APhaseOffsetDoesNotMoveTheMeasuredImpactPhase) {
     scenario::LoadOptions options;
     options.overrides = {"controller.parameters.phase_rad=" + format_number(phase_rad)};
     const ScenarioRun run =
-        run_scenario(scenario::load_scenario(WIPER_SOURCE_DIR "/scenarios/wiper_period_one_open_loop.yaml", options));
+        run_scenario(scenario::load_scenario(WIPER_SCENARIO_DIR "/wiper_period_one_open_loop.yaml", options));
     ASSERT_EQ(run.verdict, "stabilised") << run.result.reason;
     for (int edge = 0; edge < 2; ++edge) {
       const double error = std::remainder(run.steady.phase_mean_rad[edge] - run.steady.predicted_phase_rad[edge], 2 * kPi);
