@@ -1,7 +1,9 @@
 // Chapter 7's conclusion on the rotational map: the closed loop (7.8) holds the
 // period-one pattern on either branch of the impact acceleration when the
 // impact times are exact, but only the decelerating branch survives noisy
-// impact times (docs/reproductions.md, sweeps/wiper_impact_acceleration.yaml).
+// impact times (docs/reproductions.md, sweeps/wiper_impact_acceleration.yaml);
+// on the physics plant, whose impacts the map only approximates, the
+// accelerating branch loses the puck as soon as the loop closes.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,6 +23,17 @@ ScenarioRun run_period_one(int sign, double jitter_s, int seed) {
                        "initial.orbit.perturbation=0.05", "stop.impacts=1000",
                        "controller.parameters.impact_acceleration_sign=" + std::to_string(sign),
                        "sensor.jitter_s=" + std::to_string(jitter_s), "seed=" + std::to_string(seed)};
+  return run_scenario(scenario::load_scenario(WIPER_SCENARIO_DIR "/wiper_chapter7_closed_loop.yaml", options));
+}
+
+// Fig. 7.1's physics setting (4 kg arms, 20 N m, e believed 0.663, the
+// realised value), tracking the period-one pattern, exact impact times.
+ScenarioRun run_on_physics(int sign) {
+  scenario::LoadOptions options;
+  options.overrides = {"plant.backend=physics", "plant.arm_mass_kg=4", "motors.torque_limit_nm=20",
+                       "controller.restitution_estimate=0.663", "reference.preset=~", "reference.half_period_s=~",
+                       "reference.segments=[{from_impact: 1, flight_times_s: [0.9090909090909091]}]",
+                       "stop.impacts=300", "controller.parameters.impact_acceleration_sign=" + std::to_string(sign)};
   return run_scenario(scenario::load_scenario(WIPER_SCENARIO_DIR "/wiper_chapter7_closed_loop.yaml", options));
 }
 
@@ -55,6 +68,19 @@ TEST(ImpactAcceleration, TheAcceleratingBranchAmplifiesJitterAndLosesThePuck) {
     EXPECT_EQ(kept.result.true_impacts.size(), 1000u);
     EXPECT_EQ(lost.result.outcome, run::RunOutcome::kLost);
   }
+}
+
+TEST(ImpactAcceleration, OnThePhysicsTheAcceleratingBranchIsLostWhenTheLoopCloses) {
+  const ScenarioRun decelerating = run_on_physics(-1), accelerating = run_on_physics(1);
+  std::printf("[measured] physics: decelerating %s after %zu impacts (flight %.5f s); accelerating %s after %zu: %s\n",
+              decelerating.verdict.c_str(), decelerating.result.true_impacts.size(), decelerating.steady.flight_mean_s,
+              accelerating.verdict.c_str(), accelerating.result.true_impacts.size(),
+              accelerating.result.reason.c_str());
+  EXPECT_EQ(decelerating.verdict, "stabilised");
+  EXPECT_NEAR(decelerating.steady.flight_mean_s, 0.9090909090909091, 1e-3);
+  ASSERT_EQ(accelerating.result.outcome, run::RunOutcome::kLost);
+  // The loop closes at impact 10 (open_loop_impacts); the puck does not survive it long.
+  EXPECT_LE(accelerating.result.true_impacts.size(), 20u);
 }
 
 }  // namespace
