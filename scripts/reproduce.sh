@@ -78,7 +78,15 @@ reproduce() {
         done
       done
       # Wiper: Chapter 7's closed loop on either branch of (7.8), against impact-time jitter.
-      "$wiper" sweep "$root/sweeps/wiper_impact_acceleration.yaml" --out "$dir/wiper-branches" --jobs "$(nproc)" ;;
+      "$wiper" sweep "$root/sweeps/wiper_impact_acceleration.yaml" --out "$dir/wiper-branches" --jobs "$(nproc)"
+      # ...and on the physics plant (Fig. 7.1's setting), exact impact times.
+      for sign in -1 1; do
+        run "$scenarios/wiper_chapter7_closed_loop.yaml" --set plant.backend=physics --set plant.arm_mass_kg=4 \
+          --set motors.torque_limit_nm=20 --set controller.restitution_estimate=0.663 \
+          --set reference.preset=~ --set reference.half_period_s=~ \
+          --set 'reference.segments=[{from_impact: 1, flight_times_s: [0.9090909090909091]}]' --set stop.impacts=300 \
+          --set controller.parameters.impact_acceleration_sign=$sign --out "$dir/wiper-physics-sign$sign"
+      done ;;
     *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)" >&2; exit 2 ;;
   esac
   echo "figure $1: $dir"
