@@ -93,17 +93,20 @@ PlantStatus PlanarPlant::advance(double t_end_s, const ArmCommand& command,
   return lost_reason_.empty() ? PlantStatus::kRunning : PlantStatus::kLost;
 }
 
-PlantSnapshot PlanarPlant::snapshot() const {
-  const PlanarState now = ballistic(config_.model, state_, t_);
+PlantSnapshot wedge_snapshot(double t_s, const PlanarState& now, const ArmSetpoint (&arms)[2]) {
   PlantSnapshot snapshot;
-  snapshot.t_s = t_;
+  snapshot.t_s = t_s;
   snapshot.x_m = now.position.x();
   snapshot.y_m = now.position.y();
   snapshot.vx_mps = now.velocity.x();
   snapshot.vy_mps = now.velocity.y();
   snapshot.arm_count = 2;
-  snapshot.arm_position = {arms_[0].position, arms_[1].position};
+  snapshot.arm_position = {arms[0].position, arms[1].position};
   return snapshot;
+}
+
+PlantSnapshot PlanarPlant::snapshot() const {
+  return wedge_snapshot(t_, ballistic(config_.model, state_, t_), arms_);
 }
 
 }  // namespace wiper::analytic

@@ -120,6 +120,10 @@ struct WiperMapPlantConfig {
   double arm_length_m = 1.2;          // beyond R cos(theta) > length the puck is lost
 };
 
+// What both Wiper plants report of a puck at `now` (its time and planar
+// state) and their two arms: the map's puck is drawn in the wedge at rest.
+PlantSnapshot wedge_snapshot(double t_s, const PlanarState& now, const ArmSetpoint (&arms)[2]);
+
 class WiperMapPlant final : public Plant {
  public:
   explicit WiperMapPlant(const WiperMapPlantConfig& config);

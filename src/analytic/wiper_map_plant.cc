@@ -115,16 +115,7 @@ PlantSnapshot WiperMapPlant::snapshot() const {
   planar.g_mps2 = config_.model.g_mps2;
   const FixedMotion at_rest;
   const EdgeMotions wedge{&at_rest, &at_rest};
-  const PlanarState now = ballistic(planar, to_planar_state(planar.geometry, wedge, state_), t_);
-  PlantSnapshot snapshot;
-  snapshot.t_s = t_;
-  snapshot.x_m = now.position.x();
-  snapshot.y_m = now.position.y();
-  snapshot.vx_mps = now.velocity.x();
-  snapshot.vy_mps = now.velocity.y();
-  snapshot.arm_count = 2;
-  snapshot.arm_position = {arms_[0].position, arms_[1].position};
-  return snapshot;
+  return wedge_snapshot(t_, ballistic(planar, to_planar_state(planar.geometry, wedge, state_), t_), arms_);
 }
 
 }  // namespace wiper::analytic
