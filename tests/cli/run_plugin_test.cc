@@ -75,7 +75,10 @@ void expect_fault_kept(const std::filesystem::path& out, const FaultyRun& run, c
 
 TEST(WiperRunPlugin, ACrashingPluginIsAControllerFaultNamingTheSignal) {
   const auto dir = fresh_directory("plugin-crash");
-  const FaultyRun run = run_faulty(dir, "crash");
+  // A generous call timeout: under AddressSanitizer the plugin's process
+  // spends seconds writing its SEGV report before it aborts, and that must
+  // still read as a crash, not as a plugin that blocks.
+  const FaultyRun run = run_faulty(dir, "crash", "  call_timeout_s: 30\n");
   // Under AddressSanitizer the plugin's process reports the SEGV and aborts instead.
   const std::string reason = run.summary["reason"].get<std::string>();
   const bool sanitized = reason.find("killed by signal 6") != std::string::npos ||
