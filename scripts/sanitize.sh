@@ -32,8 +32,12 @@ cmake --build "$build" -j "$jobs"
 built=$(date +%s)
 
 # halt_on_error: the first report fails the test. Leak checking is on (the
-# default on Linux): a leak fails the test program at its exit.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1:fast_unwind_on_malloc=0}
+# default on Linux): a leak fails the test program at its exit. Stacks are
+# unwound by frame pointers (the default): the slow unwinder on every malloc
+# (fast_unwind_on_malloc=0) deadlocks in libgcc's unwinder when llvmpipe's
+# JIT allocates while registering its EH frames, which hangs the render tests.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE long "$@" || status=$?
