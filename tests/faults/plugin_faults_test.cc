@@ -144,7 +144,10 @@ TEST(PluginFaultsIsolated, AFaultAtTheFirstResetIsAControllerFault) {
 
 TEST(PluginFaultsIsolated, ACrashNamesTheSignal) {
   const auto s = faulty_plugin_scenario("crash", "tick", 5);
-  const auto result = run_loop(s, *isolated(s));
+  // A call timeout long enough for a sanitizer's report: under ASan and UBSan
+  // the child spends longer than 0.3 s reporting the null store before it
+  // aborts, and that must still read as a crash, not as a plugin that blocks.
+  const auto result = run_loop(s, *isolated(s, 30.0));
   // Under AddressSanitizer the child reports the SEGV and aborts instead.
   EXPECT_TRUE(result.reason.find("killed by signal 11") != std::string::npos ||
               result.reason.find("killed by signal 6") != std::string::npos ||
