@@ -121,7 +121,9 @@ TEST(PluginFaultsIsolated, EveryFaultEndsTheRunWithItsReason) {
     const auto s = faulty_plugin_scenario(c.fault, during, during == "tick" ? 50 : during == "reset" ? 2 : 1);
     const auto start = std::chrono::steady_clock::now();
     {
-      const auto controller = isolated(s);
+      // A crash gets a long call timeout, so that a sanitizer's slow report in
+      // the child still reads as a crash; a block gets the short one.
+      const auto controller = isolated(s, std::string(c.fault) == "crash" ? 30.0 : 0.3);
       expect_fault(run_loop(s, *controller), c.reason);
     }
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
