@@ -21,6 +21,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(src/plant)
 add_subdirectory(src/analytic)
 add_subdirectory(src/report)
 add_subdirectory(src/sensors)

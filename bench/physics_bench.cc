@@ -27,12 +27,12 @@ ArmCommand sinusoid(double t) {
 void BM_FullWorld(benchmark::State& state) {
   PhysicsModel model;
   const wiper::ArmSample start{0.0, kAmplitude * kOmega};
-  std::vector<PhysicsImpact> impacts;
-  auto world = std::make_unique<PhysicsWorld>(model, 0.0, PuckState{{0.02, 0.35}, {0.6, 0.4}, 0}, std::array{start, start});
+  std::vector<ImpactRecord> impacts;
+  auto world = std::make_unique<PhysicsWorld>(model, 0.0, ObjectState{{0.02, 0.35}, {0.6, 0.4}, 0}, std::array{start, start});
   long steps = 0;
   for (auto _ : state) {
     if (!world->lost_reason().empty())
-      world = std::make_unique<PhysicsWorld>(model, 0.0, PuckState{{0.02, 0.35}, {0.6, 0.4}, 0}, std::array{start, start});
+      world = std::make_unique<PhysicsWorld>(model, 0.0, ObjectState{{0.02, 0.35}, {0.6, 0.4}, 0}, std::array{start, start});
     const double t = world->time_s();
     world->step(sinusoid(t), t, impacts);
     ++steps;

@@ -10,3 +10,27 @@ function(wiper_configure_target target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
+
+# Gives `target` its own include root, build/include/<target>/, holding only
+# the headers of the folder that defines it, as <folder>/<name>.h (symbolic
+# links to the sources): a library's users reach its headers and those of the
+# libraries it links, and nothing else, so a header outside that set is a
+# compile error, not a convention (tests/barrier). The folder is the current
+# source directory relative to src/ (or to the project root for render/).
+# PUBLIC for libraries, PRIVATE for programs.
+function(wiper_include_root target scope)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  if(folder MATCHES "^\\.\\.")
+    file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  # Rebuilt at each configure, so that a removed header does not linger.
+  file(REMOVE_RECURSE ${root})
+  file(MAKE_DIRECTORY ${root}/${folder})
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+  foreach(header ${headers})
+    get_filename_component(name ${header} NAME)
+    file(CREATE_LINK ${header} ${root}/${folder}/${name} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()

@@ -10,7 +10,7 @@ find_package(assimp REQUIRED)
 
 file(GLOB render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(wiper_render ${render_sources})
-target_include_directories(wiper_render PUBLIC ${PROJECT_SOURCE_DIR})
+wiper_include_root(wiper_render PUBLIC)
 target_link_libraries(wiper_render
   PUBLIC wiper_core wiper_report
   PRIVATE PkgConfig::OSMESA PkgConfig::PNG assimp::assimp nlohmann_json::nlohmann_json)

@@ -20,6 +20,7 @@ foreach(source ${analytic_tests})
 endforeach()
 
 add_subdirectory(plugins)
+add_subdirectory(barrier)
 
 file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
 foreach(source ${controller_tests})

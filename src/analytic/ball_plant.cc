@@ -93,7 +93,7 @@ PlantStatus BallPlant::advance(double t_end_s, const ArmCommand& command,
 }
 
 PlantStatus BallPlant::advance_recording(double t_end_s, const ArmCommand& command,
-                                         std::vector<TrueImpact>& impacts, std::vector<ObjectImpact>& records) {
+                                         std::vector<TrueImpact>& impacts, std::vector<ImpactRecord>& records) {
   if (!lost_reason_.empty()) return PlantStatus::kLost;
   const double g = config_.model.g_mps2, e = config_.model.restitution;
   const ArmSetpoint paddle = command.arms[0];  // anchored at t_
@@ -142,7 +142,7 @@ PlantStatus BallPlant::advance_recording(double t_end_s, const ArmCommand& comma
     impacts.push_back({t_impact, 0, s, v_before - s_dot, v_after - s_dot, s, s_dot});
     // The exact ball meets the paddle where it is: the impact's place is the paddle's height.
     if (config_.dynamics == BallDynamicsKind::kExact)
-      records.push_back({impacts.back(), {0.0, s}, {0.0, v_before}, {0.0, v_after}});
+      records.push_back(impact_record(impacts.back(), {0.0, s}, {0.0, v_before}, {0.0, v_after}));
     origin_ = {t_impact, s, v_after};
     if (config_.dynamics == BallDynamicsKind::kMap && !(v_after > 0.0)) {
       // Holmes' map flies the ball 2 v / g: a ball leaving downward has no flight.

@@ -72,7 +72,7 @@ PlantStatus PlanarPlant::advance(double t_end_s, const ArmCommand& command,
                          (event.velocity_before - arm_velocity).dot(pose.normal),
                          (event.state.velocity - arm_velocity).dot(pose.normal), arm.position,
                          arm.velocity});
-      records_.push_back({impacts.back(), event.state.position, event.velocity_before, event.state.velocity});
+      records_.push_back(impact_record(impacts.back(), event.state.position, event.velocity_before, event.state.velocity));
       state_ = event.state;
       velocity_before_ = event.velocity_before;
       now = state_;

@@ -1,6 +1,6 @@
 #pragma once
 // The analytic plants: the thesis's models behind the Plant interface
-// (core/plant.h), so that a controller drives them exactly as it drives the
+// (plant/plant.h), so that a controller drives them exactly as it drives the
 // physics. The arms are ideal: between two ticks each follows its command's
 // quadratic exactly (infinite mass, no motor), and the impacts are found
 // exactly against that motion.
@@ -27,19 +27,15 @@
 #include "analytic/ball_model.h"
 #include "analytic/planar_model.h"
 #include "analytic/wedge_model.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 
 namespace wiper::analytic {
 
-// Ground truth of one impact with the object's state just before and after it,
-// in the plant's snapshot frame (core/plant.h): what a recorder writes beside
-// the TrueImpact. The analytic objects never turn (a point, or the planar
-// model's frictionless disc), so there is no spin to record.
-struct ObjectImpact {
-  TrueImpact truth;
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the centre at the impact [m]
-  Eigen::Vector2d velocity_before = Eigen::Vector2d::Zero(), velocity_after = Eigen::Vector2d::Zero();  // [m/s]
-};
+// The exact plants keep an ImpactRecord (plant/impact_record.h) per impact, in
+// the plant's snapshot frame. The analytic objects never turn (a point, or the
+// planar model's frictionless disc), so their spin is 0.
+ImpactRecord impact_record(const TrueImpact& truth, const Eigen::Vector2d& position,
+                           const Eigen::Vector2d& velocity_before, const Eigen::Vector2d& velocity_after);
 
 enum class BallDynamicsKind { kExact, kMap };
 
@@ -65,14 +61,14 @@ class BallPlant final : public Plant {
   // height) to `records`; none with the map, whose ball flies back to the
   // height it left wherever the paddle is, so it has no place at the impact.
   PlantStatus advance_recording(double t_end_s, const ArmCommand& command, std::vector<TrueImpact>& impacts,
-                                std::vector<ObjectImpact>& records);
+                                std::vector<ImpactRecord>& records);
   std::string lost_reason() const override { return lost_reason_; }
   PlantSnapshot snapshot() const override;
   // Ground truth for tests and recorders (never for controllers).
   BallState flight_origin() const { return origin_; }
   bool ball_resting() const { return resting_; }
   // Every impact advance() has found, with the ball's state (exact dynamics only).
-  const std::vector<ObjectImpact>& impact_records() const { return records_; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   BallPlantConfig config_;
@@ -81,7 +77,7 @@ class BallPlant final : public Plant {
   BallState origin_;     // the ball's last impact (or throw): t, height, velocity
   bool resting_ = false; // the ball lies on the paddle and moves with it
   std::string lost_reason_;
-  std::vector<ObjectImpact> records_;
+  std::vector<ImpactRecord> records_;
 };
 
 struct SquareWedgePlantConfig {
@@ -105,12 +101,12 @@ class SquareWedgePlant final : public Plant {
   std::string lost_reason() const override;
   PlantSnapshot snapshot() const override;
   // Every impact with the puck's state in the table frame (the snapshot's).
-  const std::vector<ObjectImpact>& impact_records() const { return records_; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   SquareWedgePlantConfig config_;
   std::unique_ptr<BallPlant> axes_[2];
-  std::vector<ObjectImpact> records_;
+  std::vector<ImpactRecord> records_;
 };
 
 struct WiperMapPlantConfig {
@@ -135,6 +131,9 @@ class WiperMapPlant final : public Plant {
   std::string lost_reason() const override { return lost_reason_; }
   // The puck between impacts flies (6.2)-(6.5) from the last impact state.
   PlantSnapshot snapshot() const override;
+  // None: B~ flies the puck in the wedge at rest, so its state at an impact
+  // is not the object's in the table frame.
+  const std::vector<ImpactRecord>& impact_records() const override { return no_records_; }
   const WedgeMapState& last_impact() const { return state_; }  // ground truth
 
  private:
@@ -142,6 +141,7 @@ class WiperMapPlant final : public Plant {
   double t_;
   ArmSetpoint arms_[2];
   WedgeMapState state_;
+  std::vector<ImpactRecord> no_records_;
   double next_impact_s_;     // the flight (6.5) fixes it at each impact
   std::string lost_reason_;
   void schedule_next_impact();
@@ -169,7 +169,7 @@ class PlanarPlant final : public Plant {
   const PlanarState& last_impact() const { return state_; }
   const Eigen::Vector2d& velocity_before_last_impact() const { return velocity_before_; }
   // Every impact with the puck's state.
-  const std::vector<ObjectImpact>& impact_records() const { return records_; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   PlanarPlantConfig config_;
@@ -178,7 +178,7 @@ class PlanarPlant final : public Plant {
   PlanarState state_;
   Eigen::Vector2d velocity_before_ = Eigen::Vector2d::Zero();
   std::string lost_reason_;
-  std::vector<ObjectImpact> records_;
+  std::vector<ImpactRecord> records_;
 };
 
 }  // namespace wiper::analytic

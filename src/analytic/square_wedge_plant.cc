@@ -66,7 +66,7 @@ PlantStatus SquareWedgePlant::advance(double t_end_s, const ArmCommand& command,
   // other axis, a copy gives its height and rate at that instant.
   const BallPlant start[2] = {*axes_[0], *axes_[1]};
   ArmCommand single[2];
-  std::vector<ObjectImpact> axis_records[2];
+  std::vector<ImpactRecord> axis_records[2];
   PlantStatus status = PlantStatus::kRunning;
   for (int axis = 0; axis < 2; ++axis) {
     single[axis].arms[0] = command.arms[axis];
@@ -79,16 +79,16 @@ PlantStatus SquareWedgePlant::advance(double t_end_s, const ArmCommand& command,
   std::stable_sort(impacts.begin() + static_cast<std::ptrdiff_t>(first), impacts.end(), by_time);
   for (int axis = 0; axis < 2; ++axis) {
     const int other = 1 - axis;
-    for (ObjectImpact record : axis_records[axis]) {
+    for (ImpactRecord record : axis_records[axis]) {
       // The other axis along its normal at this instant: its own impact then
       // (the puck at the vertex meets both edges at once), or its flight.
       const auto same_instant = std::find_if(axis_records[other].begin(), axis_records[other].end(),
-                                             [&record](const ObjectImpact& o) { return o.truth.t_s == record.truth.t_s; });
+                                             [&record](const ImpactRecord& o) { return o.truth.t_s == record.truth.t_s; });
       double height = 0, rate_before = 0, rate_after = 0;
       if (same_instant != axis_records[other].end()) {
-        height = same_instant->position.y();
-        rate_before = same_instant->velocity_before.y();
-        rate_after = same_instant->velocity_after.y();
+        height = same_instant->after.position.y();
+        rate_before = same_instant->before.velocity.y();
+        rate_after = same_instant->after.velocity.y();
       } else {
         BallPlant flown = start[other];
         std::vector<TrueImpact> ignored;
@@ -98,14 +98,13 @@ PlantStatus SquareWedgePlant::advance(double t_end_s, const ArmCommand& command,
         rate_before = rate_after = o.vy_mps;
       }
       record.truth.arm = axis;
-      record.position = to_table(axis, record.position.y(), height);
-      record.velocity_before = to_table(axis, record.velocity_before.y(), rate_before);
-      record.velocity_after = to_table(axis, record.velocity_after.y(), rate_after);
-      records_.push_back(record);
+      const Eigen::Vector2d position = to_table(axis, record.after.position.y(), height);
+      records_.push_back(impact_record(record.truth, position, to_table(axis, record.before.velocity.y(), rate_before),
+                                       to_table(axis, record.after.velocity.y(), rate_after)));
     }
   }
   std::stable_sort(records_.begin() + static_cast<std::ptrdiff_t>(first_record), records_.end(),
-                   [&by_time](const ObjectImpact& a, const ObjectImpact& b) { return by_time(a.truth, b.truth); });
+                   [&by_time](const ImpactRecord& a, const ImpactRecord& b) { return by_time(a.truth, b.truth); });
   return status;
 }
 

@@ -4,5 +4,6 @@ add_executable(wiper ${cli_sources})
 target_link_libraries(wiper PRIVATE wiper_analytic wiper_report wiper_controllers wiper_run wiper_scenario wiper_physics wiper_runner wiper_render wiper_sweep wiper_compare CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 wiper_configure_target(wiper)
+wiper_include_root(wiper PRIVATE)
 # build/wiper: the path the README's commands use.
 set_target_properties(wiper PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

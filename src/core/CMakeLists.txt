@@ -6,8 +6,7 @@ add_library(wiper_core
   parameter_error.cc
   units.cc
 )
-target_include_directories(wiper_core PUBLIC
-  ${PROJECT_SOURCE_DIR}/src
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(wiper_core PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+wiper_include_root(wiper_core PUBLIC)
 target_link_libraries(wiper_core PUBLIC Eigen3::Eigen)
 wiper_configure_target(wiper_core)

@@ -39,6 +39,7 @@ class ArmStepTap final : public Plant {
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return plant_.lost_reason(); }
   PlantSnapshot snapshot() const override { return plant_.snapshot(); }
+  const std::vector<ImpactRecord>& impact_records() const override { return plant_.impact_records(); }
 
   const std::vector<ArmStepSample>& samples() const { return samples_; }
   void clear_samples() { samples_.clear(); }

@@ -34,7 +34,7 @@ ArmPose PhysicsWorld::Impl::pose_at(int arm, double t_s) const {
 }
 
 bool PhysicsWorld::Impl::handle_impact(int arm, const ArmContact& contact,
-                                       std::vector<PhysicsImpact>& impacts) {
+                                       std::vector<ImpactRecord>& impacts) {
   const double dt = model_.step_s, r = model_.puck.radius_m;
   const Flight before{start_.t_s, start_.puck.position, start_.puck.velocity, gravity_};
   const auto gap = [&](double t) { return surface_gap(pose_at(arm, t), before.position_at(t), r); };
@@ -49,10 +49,9 @@ bool PhysicsWorld::Impl::handle_impact(int arm, const ArmContact& contact,
   const ArmPose pose = pose_at(arm, t_hit);
   const Eigen::Vector2d p = before.position_at(t_hit), v = before.velocity_at(t_hit);
   const Eigen::Vector2d c = p - r * pose.normal;
-  const PuckState bullet_end = puck();
-  PhysicsImpact impact;
+  const ObjectState bullet_end = puck();
+  ImpactRecord impact;
   impact.before = {p, v, start_.puck.spin_radps};
-  impact.contact_point = c;
   if (model_.timing == ImpactTiming::kBullet) {
     impact.after = bullet_end;
   } else if (model_.mode == PhysicsMode::kIdeal) {
@@ -95,7 +94,7 @@ bool PhysicsWorld::Impl::handle_impact(int arm, const ArmContact& contact,
 }
 
 void PhysicsWorld::Impl::check_lost() {
-  const PuckState p = puck();
+  const ObjectState p = puck();
   const double r = model_.puck.radius_m;
   if (!p.position.allFinite() || !p.velocity.allFinite()) {
     lost_reason_ = "the puck's state became non-finite at t = " + std::to_string(time_s()) + " s";

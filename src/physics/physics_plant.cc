@@ -34,7 +34,7 @@ ArmMeasurement PhysicsPlant::measure_arms() const {
 }
 
 PlantSnapshot PhysicsPlant::snapshot() const {
-  const PuckState puck = world_.puck();
+  const ObjectState puck = world_.puck();
   PlantSnapshot snapshot;
   snapshot.t_s = world_.time_s();
   snapshot.x_m = puck.position.x();
@@ -55,14 +55,14 @@ PlantStatus PhysicsPlant::advance(double t_end_s, const ArmCommand& command,
   if (!(whole >= 0) || std::abs(steps - whole) > 1e-9 * std::max(1.0, whole))
     throw ParameterError("advance.t_end", format_number(t_end_s) + " s",
                          "time_s() plus a whole number of steps of " + format_number(dt) + " s");
-  std::vector<PhysicsImpact> fresh;
+  std::vector<ImpactRecord> fresh;
   for (long k = 0; k < static_cast<long>(whole) && world_.lost_reason().empty(); ++k) {
     const double yaw_before = world_.puck_yaw_rad();
     world_.step(command, t0, fresh);
     // One step turns the puck by far less than pi, so the wrapped difference is the turn.
     spin_rad_ += std::remainder(world_.puck_yaw_rad() - yaw_before, 2.0 * M_PI);
   }
-  for (const PhysicsImpact& impact : fresh) {
+  for (const ImpactRecord& impact : fresh) {
     impacts.push_back(impact.truth);
     records_.push_back(impact);
   }

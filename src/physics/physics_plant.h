@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "physics/physics_world.h"
 
 namespace wiper::physics {
@@ -19,7 +19,7 @@ namespace wiper::physics {
 struct PhysicsPlantConfig {
   PhysicsModel model;
   double t0_s = 0;
-  PuckState puck;                           // the puck's free start
+  ObjectState puck;                           // the puck's free start
   std::array<ArmSample, 2> arms{};          // the arms' start (position, rate)
   double arm_min_rad = -0.6, arm_max_rad = 0.6;  // the range reported to controllers
 };
@@ -36,15 +36,15 @@ class PhysicsPlant final : public Plant {
   std::string lost_reason() const override { return world_.lost_reason(); }
   PlantSnapshot snapshot() const override;
 
-  PuckState puck() const { return world_.puck(); }
+  ObjectState puck() const { return world_.puck(); }
   // PhysicsWorld::arm_drive_acceleration: what motor and weight alone did to arm i in the last step.
   double arm_drive_acceleration(int i) const { return world_.arm_drive_acceleration(i); }
-  const std::vector<PhysicsImpact>& impact_records() const { return records_; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   PhysicsPlantConfig config_;
   PhysicsWorld world_;
-  std::vector<PhysicsImpact> records_;
+  std::vector<ImpactRecord> records_;
   double spin_rad_ = 0;  // the puck's yaw, unwrapped step by step
 };
 

@@ -24,7 +24,7 @@ void post_tick(btDynamicsWorld* world, btScalar) {
 }
 }  // namespace
 
-PhysicsWorld::Impl::Impl(const PhysicsModel& model, double t0_s, const PuckState& puck,
+PhysicsWorld::Impl::Impl(const PhysicsModel& model, double t0_s, const ObjectState& puck,
                          const std::array<ArmSample, 2>& arms)
     : model_((model.validate(), model)),
       bullet_(model_, {arms[0].position, arms[1].position}, this, pre_tick, post_tick),
@@ -43,7 +43,7 @@ PhysicsWorld::Impl::Impl(const PhysicsModel& model, double t0_s, const PuckState
 
 double PhysicsWorld::Impl::time_s() const { return t0_s_ + static_cast<double>(steps_) * model_.step_s; }
 
-void PhysicsWorld::Impl::set_puck(const PuckState& puck) {
+void PhysicsWorld::Impl::set_puck(const ObjectState& puck) {
   btRigidBody& body = bullet_.puck();
   btTransform transform = body.getWorldTransform();
   transform.setOrigin(to_bt(puck.position));
@@ -54,7 +54,7 @@ void PhysicsWorld::Impl::set_puck(const PuckState& puck) {
   body.setAngularVelocity({0, 0, puck.spin_radps});
 }
 
-PuckState PhysicsWorld::Impl::puck() const {
+ObjectState PhysicsWorld::Impl::puck() const {
   const btRigidBody& body = bullet_.puck();
   return {to_2d(body.getWorldTransform().getOrigin()),
           to_2d(body.getLinearVelocity()) + gravity_ * (model_.step_s / 2),
@@ -109,7 +109,7 @@ void PhysicsWorld::Impl::scan_contacts() {
 }
 
 void PhysicsWorld::Impl::step(const ArmCommand& command, double command_t0_s,
-                              std::vector<PhysicsImpact>& impacts) {
+                              std::vector<ImpactRecord>& impacts) {
   if (!lost_reason_.empty()) return;
   previous_ = current_;
   current_ = {command_t0_s, command};
@@ -129,16 +129,16 @@ void PhysicsWorld::Impl::step(const ArmCommand& command, double command_t0_s,
   check_lost();
 }
 
-PhysicsWorld::PhysicsWorld(const PhysicsModel& model, double t0_s, const PuckState& puck,
+PhysicsWorld::PhysicsWorld(const PhysicsModel& model, double t0_s, const ObjectState& puck,
                            const std::array<ArmSample, 2>& arms)
     : impl_(std::make_unique<Impl>(model, t0_s, puck, arms)) {}
 PhysicsWorld::~PhysicsWorld() = default;
 void PhysicsWorld::step(const ArmCommand& command, double command_t0_s,
-                        std::vector<PhysicsImpact>& impacts) {
+                        std::vector<ImpactRecord>& impacts) {
   impl_->step(command, command_t0_s, impacts);
 }
 double PhysicsWorld::time_s() const { return impl_->time_s(); }
-PuckState PhysicsWorld::puck() const { return impl_->puck(); }
+ObjectState PhysicsWorld::puck() const { return impl_->puck(); }
 double PhysicsWorld::puck_yaw_rad() const {
   // The puck is locked to the table plane: its rotation is about z only.
   const btQuaternion q = impl_->bullet_.puck().getWorldTransform().getRotation();

@@ -16,30 +16,16 @@
 #include <vector>
 
 #include "core/control_types.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "physics/physics_model.h"
 
 namespace wiper::physics {
-
-struct PuckState {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre, table plane [m]
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
-  double spin_radps = 0;                                // about the table normal, CCW
-};
-
-// Ground truth of one impact: the Plant's record plus the puck's states just
-// before and after it, at the refined instant.
-struct PhysicsImpact {
-  TrueImpact truth;
-  PuckState before, after;
-  Eigen::Vector2d contact_point = Eigen::Vector2d::Zero();
-};
 
 class PhysicsWorld {
  public:
   // Validates the model (ParameterError); the arms start at `arms` (position
   // and rate: start them at the command's rate, or the servo saturates).
-  PhysicsWorld(const PhysicsModel& model, double t0_s, const PuckState& puck,
+  PhysicsWorld(const PhysicsModel& model, double t0_s, const ObjectState& puck,
                const std::array<ArmSample, 2>& arms);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
@@ -47,10 +33,10 @@ class PhysicsWorld {
 
   // One step of model().step_s, each arm following command's quadratic from
   // command_t0_s; appends the impacts of the step. Does nothing once lost.
-  void step(const ArmCommand& command, double command_t0_s, std::vector<PhysicsImpact>& impacts);
+  void step(const ArmCommand& command, double command_t0_s, std::vector<ImpactRecord>& impacts);
 
   double time_s() const;
-  PuckState puck() const;
+  ObjectState puck() const;
   // The puck's rotation about the table normal, wrapped to (-pi, pi].
   double puck_yaw_rad() const;
   ArmSample arm(int i) const;

@@ -19,7 +19,7 @@ namespace wiper::physics {
 // The world at the start of the step being taken.
 struct StepStart {
   double t_s = 0;
-  PuckState puck;
+  ObjectState puck;
   Eigen::Vector2d puck_internal_velocity = Eigen::Vector2d::Zero();
   std::array<ArmSample, 2> arms{};
 };
@@ -28,7 +28,7 @@ struct StepStart {
 inline constexpr double kMinImpactSpeed_mps = 1e-3;
 
 struct PhysicsWorld::Impl {
-  Impl(const PhysicsModel& model, double t0_s, const PuckState& puck,
+  Impl(const PhysicsModel& model, double t0_s, const ObjectState& puck,
        const std::array<ArmSample, 2>& arms);
 
   PhysicsModel model_;
@@ -45,15 +45,15 @@ struct PhysicsWorld::Impl {
   std::string lost_reason_;
 
   double time_s() const;
-  PuckState puck() const;
+  ObjectState puck() const;
   ArmSample arm(int i) const;
-  void set_puck(const PuckState& puck);
+  void set_puck(const ObjectState& puck);
   void drive_arms();
   void before_step();
   void scan_contacts();
-  void step(const ArmCommand& command, double command_t0_s, std::vector<PhysicsImpact>& impacts);
+  void step(const ArmCommand& command, double command_t0_s, std::vector<ImpactRecord>& impacts);
   // Returns false when the contact is resting rather than an impact.
-  bool handle_impact(int arm, const ArmContact& contact, std::vector<PhysicsImpact>& impacts);
+  bool handle_impact(int arm, const ArmContact& contact, std::vector<ImpactRecord>& impacts);
   // The arm during the previous step (the one the impact lies in).
   ArmSample arm_at(int arm, double t_s) const;
   ArmPose pose_at(int arm, double t_s) const;

@@ -13,3 +13,4 @@ target_include_directories(wiper_physics_variants SYSTEM PRIVATE ${BULLET_INCLUD
 # BT_USE_DOUBLE_PRECISION must match the float64 libraries in every user of Bullet headers.
 target_compile_definitions(wiper_physics_variants PRIVATE BT_USE_DOUBLE_PRECISION)
 wiper_configure_target(wiper_physics_variants)
+wiper_include_root(wiper_physics_variants PUBLIC)

@@ -83,12 +83,12 @@ PlantSnapshot BallPhysicsPlant::snapshot() const {
 PlantStatus BallPhysicsPlant::advance(double t_end_s, const ArmCommand& command, std::vector<TrueImpact>& impacts) {
   const double t0 = world_.time_s();
   const long steps = whole_steps(t0, t_end_s, config_.step_s);
-  std::vector<PlateImpact> fresh;
+  std::vector<ImpactRecord> fresh;
   for (long k = 0; k < steps && lost_reason_.empty(); ++k) {
     world_.step(command, t0, fresh);
     check_lost();
   }
-  for (PlateImpact& impact : fresh) {
+  for (ImpactRecord& impact : fresh) {
     // As BallPlant: the impact's position is the paddle's height then.
     impact.truth.contact_position = impact.truth.arm_position;
     impacts.push_back(impact.truth);

@@ -32,12 +32,12 @@ class BallPhysicsPlant final : public Plant {
   PlantSnapshot snapshot() const override;
 
   ObjectState ball() const { return world_.object(); }
-  const std::vector<PlateImpact>& impact_records() const { return records_; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   BallPhysicsConfig config_;
   PlateWorld world_;
-  std::vector<PlateImpact> records_;
+  std::vector<ImpactRecord> records_;
   std::string lost_reason_;
   void check_lost();
 };

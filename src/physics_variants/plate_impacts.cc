@@ -57,7 +57,7 @@ double PlateWorld::Impl::impact_instant(int plate, const physics::ArmContact& co
 }
 
 bool PlateWorld::Impl::handle_impact(int plate, const physics::ArmContact& contact,
-                                     std::vector<PlateImpact>& impacts) {
+                                     std::vector<ImpactRecord>& impacts) {
   const int k = model_.plates[static_cast<std::size_t>(plate)].axis;
   const double dt = model_.step_s, e = model_.contact.restitution;
   const ArmSample plate_k = start_.plates[static_cast<std::size_t>(plate)];
@@ -68,7 +68,7 @@ bool PlateWorld::Impl::handle_impact(int plate, const physics::ArmContact& conta
   const Parabola before{start_.t_s, start_.object.position, start_.object.velocity, gravity_};
   const Eigen::Vector2d p = before.position_at(t_hit), v = before.velocity_at(t_hit);
   const ArmSample face = plate_at(plate, t_hit);
-  PlateImpact impact;
+  ImpactRecord impact;
   impact.before = {p, v, start_.object.spin_radps};
   double plate_after = face.velocity;  // the plate's rate just after the impact
   if (model_.timing == physics::ImpactTiming::kBullet) {

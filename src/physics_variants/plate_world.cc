@@ -109,7 +109,7 @@ void PlateWorld::Impl::scan_contacts() {
 }
 
 void PlateWorld::Impl::step(const ArmCommand& command, double command_t0_s,
-                            std::vector<PlateImpact>& impacts) {
+                            std::vector<ImpactRecord>& impacts) {
   previous_ = current_;
   current_ = {command_t0_s, command};
   start_.t_s = time_s();
@@ -133,7 +133,7 @@ PlateWorld::PlateWorld(const PlateWorldModel& model, double t0_s, const ObjectSt
                        const std::array<ArmSample, 2>& plates)
     : impl_(std::make_unique<Impl>(model, t0_s, object, plates)) {}
 PlateWorld::~PlateWorld() = default;
-void PlateWorld::step(const ArmCommand& command, double command_t0_s, std::vector<PlateImpact>& impacts) {
+void PlateWorld::step(const ArmCommand& command, double command_t0_s, std::vector<ImpactRecord>& impacts) {
   impl_->step(command, command_t0_s, impacts);
 }
 double PlateWorld::time_s() const { return impl_->time_s(); }

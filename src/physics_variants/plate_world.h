@@ -16,25 +16,15 @@
 #include <vector>
 
 #include "core/control_types.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "physics_variants/plate_world_model.h"
 
 namespace wiper::physics_variants {
 
-// The object in the world frame of its model.
-struct ObjectState {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre [m]
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // [m/s]
-  double spin_radps = 0;                                // about z, CCW
-};
-
-// Ground truth of one impact in the world frame: the Plant's record (arm =
-// plate index, contact_position = the contact's coordinate along the face,
-// arm_position = the face's position) and the object just before and after.
-struct PlateImpact {
-  TrueImpact truth;
-  ObjectState before, after;
-};
+// Impacts are ImpactRecords in the world frame of the model (arm = plate
+// index, contact_position = the contact's coordinate along the face,
+// arm_position = the face's position); the object's state is an ObjectState
+// in that frame.
 
 class PlateWorld {
  public:
@@ -48,7 +38,7 @@ class PlateWorld {
 
   // One step of model().step_s, plate i following command.arms[i]'s quadratic
   // from command_t0_s; appends the impacts of the step.
-  void step(const ArmCommand& command, double command_t0_s, std::vector<PlateImpact>& impacts);
+  void step(const ArmCommand& command, double command_t0_s, std::vector<ImpactRecord>& impacts);
 
   double time_s() const;
   ObjectState object() const;

@@ -52,9 +52,9 @@ struct PlateWorld::Impl {
   void drive_plates();
   void before_step();
   void scan_contacts();
-  void step(const ArmCommand& command, double command_t0_s, std::vector<PlateImpact>& impacts);
+  void step(const ArmCommand& command, double command_t0_s, std::vector<ImpactRecord>& impacts);
   // Returns false when the contact is resting rather than an impact.
-  bool handle_impact(int plate, const physics::ArmContact& contact, std::vector<PlateImpact>& impacts);
+  bool handle_impact(int plate, const physics::ArmContact& contact, std::vector<ImpactRecord>& impacts);
   // The instant the impact found at the end of this step happened, in the previous step.
   double impact_instant(int plate, const physics::ArmContact& contact, double approach_mps) const;
   // The plate during the previous step (the one the impact lies in).

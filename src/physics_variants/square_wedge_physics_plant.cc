@@ -107,7 +107,7 @@ PlantStatus SquareWedgePhysicsPlant::advance(double t_end_s, const ArmCommand& c
                                              std::vector<TrueImpact>& impacts) {
   const double t0 = world_.time_s();
   const long steps = whole_steps(t0, t_end_s, config_.step_s);
-  std::vector<PlateImpact> fresh;
+  std::vector<ImpactRecord> fresh;
   for (long k = 0; k < steps && lost_reason_.empty(); ++k) {
     const double yaw_before = world_.object_yaw_rad();
     world_.step(command, t0, fresh);
@@ -116,7 +116,7 @@ PlantStatus SquareWedgePhysicsPlant::advance(double t_end_s, const ArmCommand& c
     spin_rad_ -= std::remainder(world_.object_yaw_rad() - yaw_before, 2.0 * std::numbers::pi);
     check_lost();
   }
-  for (PlateImpact impact : fresh) {
+  for (ImpactRecord impact : fresh) {
     impacts.push_back(impact.truth);
     impact.before = to_table(impact.before);
     impact.after = to_table(impact.after);

@@ -34,12 +34,12 @@ class SquareWedgePhysicsPlant final : public Plant {
   PlantSnapshot snapshot() const override;
 
   ObjectState puck() const;  // table frame
-  const std::vector<PlateImpact>& impact_records() const { return records_; }  // table frame
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }  // table frame
 
  private:
   SquareWedgePhysicsConfig config_;
   PlateWorld world_;
-  std::vector<PlateImpact> records_;
+  std::vector<ImpactRecord> records_;
   double spin_rad_ = 0;  // in the table frame, unwrapped step by step
   std::string lost_reason_;
   void check_lost();

@@ -29,7 +29,7 @@
 #include <memory>
 
 #include "core/control_types.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "physics/physics_model.h"
 #include "physics_variants/variant_specs.h"
 

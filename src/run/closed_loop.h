@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "controllers/controller.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "sensors/impact_sensor.h"
 
 namespace wiper::run {

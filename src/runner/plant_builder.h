@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "controllers/controller.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "physics/physics_model.h"
 #include "scenario/scenario.h"
 

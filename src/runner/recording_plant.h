@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/plant.h"
+#include "plant/plant.h"
 
 namespace wiper::runner {
 
@@ -29,6 +29,7 @@ class RecordingPlant final : public Plant {
   PlantStatus advance(double t_end_s, const ArmCommand& command, std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return plant_.lost_reason(); }
   PlantSnapshot snapshot() const override { return plant_.snapshot(); }
+  const std::vector<ImpactRecord>& impact_records() const override { return plant_.impact_records(); }
 
   // Records the final state as the last frame (unless it already is).
   void finish();

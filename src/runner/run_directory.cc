@@ -33,15 +33,18 @@ std::string impacts_csv(const ScenarioRun& run, bool true_rows, bool measured_ro
                           "normal_velocity_after_mps", "arm_position", "arm_velocity", "x_m", "y_m", "vx_before_mps",
                           "vy_before_mps", "spin_before_radps", "vx_after_mps", "vy_after_mps", "spin_after_radps"},
                          "nan");
-  const auto add_states = [](report::CsvTable::Row& row, const ImpactStates* s) {
-    const double unknown = NAN;
-    row.add(s ? s->x_m : unknown).add(s ? s->y_m : unknown).add(s ? s->vx_before : unknown)
-        .add(s ? s->vy_before : unknown).add(s ? s->spin_before : unknown).add(s ? s->vx_after : unknown)
-        .add(s ? s->vy_after : unknown).add(s ? s->spin_after : unknown);
+  const auto add_states = [](report::CsvTable::Row& row, const ImpactRecord* r) {
+    if (!r) {
+      for (int column = 0; column < 8; ++column) row.add(NAN);
+      return;
+    }
+    row.add(r->after.position.x()).add(r->after.position.y()).add(r->before.velocity.x())
+        .add(r->before.velocity.y()).add(r->before.spin_radps).add(r->after.velocity.x())
+        .add(r->after.velocity.y()).add(r->after.spin_radps);
   };
   const std::vector<TrueImpact>& impacts = run.result.true_impacts;
   if (true_rows) {
-    const std::vector<const ImpactStates*> states = states_by_impact(impacts, run.impact_states);
+    const std::vector<const ImpactRecord*> states = records_by_impact(impacts, run.impact_records);
     for (std::size_t k = 0; k < impacts.size(); ++k) {
       const TrueImpact& i = impacts[k];
       report::CsvTable::Row& row = table.add_row();

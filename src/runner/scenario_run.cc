@@ -80,7 +80,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   recorder.finish();
   out.frames = recorder.frames();
   out.ghost = recorder.ghost();
-  out.impact_states = recorded_impact_states(*plant);
+  out.impact_records = recorder.impact_records();
   out.steady = steady_state(s, out.result.true_impacts, t_start);
   out.verdict = verdict(out.result, out.steady);
   if (options.progress) options.progress(1.0);

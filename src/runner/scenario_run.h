@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "run/closed_loop.h"
-#include "runner/impact_states.h"
+#include "runner/impact_pairing.h"
 #include "scenario/scenario.h"
 
 namespace wiper::runner {
@@ -55,9 +55,9 @@ struct ScenarioRun {
   std::vector<PlantSnapshot> frames;          // empty unless record_frames
   std::string ghost_kind = "none";            // "map", "exact-planar" or "none"
   std::vector<std::optional<PlantSnapshot>> ghost;  // one per frame; empty once the shadow is lost
-  // The plant's records of the object's state at its impacts (impact_states.h);
-  // match them to result.true_impacts with states_by_impact.
-  std::vector<ImpactStates> impact_states;
+  // The plant's records of the object's state at its impacts; match them to
+  // result.true_impacts with records_by_impact (impact_pairing.h).
+  std::vector<ImpactRecord> impact_records;
   SteadyState steady;
   // Classification for sweeps: "stabilised" when each edge's flights in the
   // steady window spread by less than 1e-3 of their mean, "lost", "fault",

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "runner/scenario_run.h"
 #include "scenario/scenario.h"
 

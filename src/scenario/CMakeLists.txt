@@ -10,3 +10,4 @@ target_link_libraries(wiper_scenario
   PUBLIC wiper_core wiper_controllers wiper_sensors wiper_analytic
   PRIVATE yaml-cpp)
 wiper_configure_target(wiper_scenario)
+wiper_include_root(wiper_scenario PUBLIC)

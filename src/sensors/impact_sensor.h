@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/control_types.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 #include "sensors/detections.h"
 
 namespace wiper::sensors {

@@ -38,7 +38,7 @@ std::unique_ptr<controllers::Controller> sinusoidal() {
 
 // The arms start on the controller's first command, at its rate.
 // The heavy arms of open_loop_orbit_test.cc, on which the orbit converges.
-PhysicsPlantConfig full_plant(const PuckState& puck) {
+PhysicsPlantConfig full_plant(const ObjectState& puck) {
   PhysicsPlantConfig config;
   config.model.mode = PhysicsMode::kFull;
   config.model.arm.mass_kg = 4.0;
@@ -110,7 +110,7 @@ Matching match(const LoopRun& run, double window_s) {
 }
 
 // The throw of open_loop_orbit_test.cc: it converges to the period-one orbit.
-const PuckState kThrown{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
+const ObjectState kThrown{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
 
 sensors::AccelerometerSensorModel listening(const PhysicsModel& model) {
   sensors::SmallestImpact smallest;

@@ -31,7 +31,7 @@ Recoil hit(PhysicsModel model, double speed, double r) {
   const Eigen::Vector2d start =
       pose.pivot + r * pose.direction + (model.puck.radius_m + 0.4 * speed * model.step_s) * pose.normal;
   PhysicsWorld world(model, 0.0, {start, -speed * pose.normal, 0}, {});
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   while (impacts.empty() && world.time_s() < 0.1) world.step(ArmCommand{}, world.time_s(), impacts);
   EXPECT_EQ(impacts.size(), 1u);
   if (impacts.empty()) return {};

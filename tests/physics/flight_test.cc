@@ -14,9 +14,9 @@ ArmCommand hold() { return ArmCommand{}; }
 
 TEST(Flight, MatchesTheParabolaWithTheHalfStepFix) {
   PhysicsModel model;  // 15 deg table, 1 kHz
-  const PuckState start{{0.0, 0.25}, {0.1, 1.2}, 0.0};
+  const ObjectState start{{0.0, 0.25}, {0.1, 1.2}, 0.0};
   PhysicsWorld world(model, 0.0, start, {});
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   const double g = model.plane_gravity_mps2();
   double worst = 0;
   for (int k = 0; k < 1000; ++k) {

@@ -38,10 +38,10 @@ void check(double mu, double vt) {
   const Eigen::Vector2d start = pose.pivot + 0.3 * pose.direction + (r + 0.0005) * pose.normal;
   const Eigen::Vector2d v = -vn * pose.normal + vt * pose.direction;
   PhysicsWorld world(model, 0.0, {start, v, 0.0}, {});
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   for (int k = 0; k < 20; ++k) world.step(ArmCommand{}, world.time_s(), impacts);
   ASSERT_EQ(impacts.size(), 1u);
-  const PhysicsImpact& hit = impacts[0];
+  const ImpactRecord& hit = impacts[0];
   // The spin moves the contact point (at -r n) along d by t_sign * w * r.
   const Eigen::Vector2d minus_n = -pose.normal;
   const double t_sign = Eigen::Vector2d(-minus_n.y(), minus_n.x()).dot(pose.direction);

@@ -72,8 +72,8 @@ void expect_agreement(bool actuated) {
   const analytic::EdgeMotions motions{&motion, &motion};
   double worst = 0;
   for (std::size_t i = 0; i + 1 < records.size(); ++i) {
-    const PhysicsImpact& a = records[i];
-    const PhysicsImpact& b = records[i + 1];
+    const ImpactRecord& a = records[i];
+    const ImpactRecord& b = records[i + 1];
     const analytic::PlanarState state{a.truth.t_s, a.after.position, a.after.velocity,
                                       static_cast<Edge>(a.truth.arm)};
     const analytic::PlanarEvent next = analytic::next_impact(planar, motions, state);
@@ -95,12 +95,12 @@ TEST(Ideal, AgreesWithTheExactPlanarModelOnSinusoidalArms) { expect_agreement(tr
 TEST(Ideal, ElasticUnactuatedWedgeKeepsItsEnergy) {
   PhysicsPlant plant(ideal_config(1.0, false));
   const double g = plant.nominal_constants().g_mps2;
-  const auto energy = [g](const PuckState& p) { return g * p.position.y() + p.velocity.squaredNorm() / 2; };
+  const auto energy = [g](const ObjectState& p) { return g * p.position.y() + p.velocity.squaredNorm() / 2; };
   const double e0 = energy(plant.puck());
   run(plant, false, 50);
   ASSERT_EQ(plant.impact_records().size(), 50u) << plant.lost_reason();
   double drift = 0;
-  for (const PhysicsImpact& impact : plant.impact_records())
+  for (const ImpactRecord& impact : plant.impact_records())
     drift = std::max(drift, std::abs(energy(impact.after) / e0 - 1));
   drift = std::max(drift, std::abs(energy(plant.puck()) / e0 - 1));
   std::printf("elastic wedge: relative energy drift over 50 impacts %.3g\n", drift);

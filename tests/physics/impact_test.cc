@@ -13,7 +13,7 @@ namespace {
 // Runs a puck thrown along -n at the right arm's point s = 0.3 m from `gap_m`
 // away, the arm turning at `rate` rad/s; returns the impacts of 0.1 s.
 struct Shot {
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   double exact_instant_s = 0;
 };
 
@@ -21,7 +21,7 @@ Shot shoot(PhysicsModel model, double speed_mps, double rate_radps, double gap_m
   const ArmPose pose = arm_pose(model, 0, 0.0, 0.0);
   const double r = model.puck.radius_m;
   const Eigen::Vector2d start = pose.pivot + 0.3 * pose.direction + (r + gap_m) * pose.normal;
-  const PuckState puck{start, -speed_mps * pose.normal, 0.0};
+  const ObjectState puck{start, -speed_mps * pose.normal, 0.0};
   PhysicsWorld world(model, 0.0, puck, {ArmSample{0.0, rate_radps}, ArmSample{0.0, 0.0}});
   Shot shot;
   const Eigen::Vector2d a(0, -model.plane_gravity_mps2());
@@ -42,7 +42,7 @@ Shot shoot(PhysicsModel model, double speed_mps, double rate_radps, double gap_m
   return shot;
 }
 
-double realised_e(const PhysicsImpact& impact) {
+double realised_e(const ImpactRecord& impact) {
   return -impact.truth.normal_velocity_after / impact.truth.normal_velocity_before;
 }
 

@@ -32,7 +32,7 @@ TEST(Motor, TracksTheSinusoidAndRecoversFromAnImpact) {
   const ArmSample start{0.0, kAmplitude * kOmega};  // at mu_dot(0): no saturation
   // The puck is thrown up the table, out of the arms' reach.
   PhysicsWorld world(model, 0.0, {{0.0, 0.4}, {0, 30}, 0}, {start, start});
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   double sum2 = 0;
   int n = 0;
   for (int k = 0; k < 2000; ++k) {
@@ -55,7 +55,7 @@ TEST(Motor, DeviationAndRecoveryAfterATwoMetrePerSecondImpact) {
   // 0.9 m out: the orbit's impact distance (open_loop_orbit_test.cc).
   const Eigen::Vector2d start = pose.pivot + 0.9 * pose.direction + (model.puck.radius_m + 0.004) * pose.normal;
   PhysicsWorld world(model, 0.0, {start, -2.0 * pose.normal, 0}, {});
-  std::vector<PhysicsImpact> impacts;
+  std::vector<ImpactRecord> impacts;
   double worst = 0, recovered_s = -1;
   for (int k = 0; k < 300; ++k) {
     world.step(ArmCommand{}, world.time_s(), impacts);

@@ -52,7 +52,7 @@ constexpr double kArmLength_m = 1.2;
 // orbit's right-to-left flight (0.99 m, -1.375 m/s) but 9 cm low, 13 % slow
 // and rising.
 constexpr double kThrowTime_s = 0.72;
-const PuckState kThrow{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
+const ObjectState kThrow{{0.0, 0.9}, {-1.2, 0.2}, 0.0};
 
 struct FullSettings {
   double friction = 0.3, torque_limit_Nm = 5.0, arm_mass_kg = 1.0;  // the defaults
@@ -89,7 +89,7 @@ PhysicsPlantConfig thrown_puck(PhysicsMode mode, FullSettings full) {
 
 struct OrbitRun {
   run::ClosedLoopResult result;
-  std::vector<PhysicsImpact> records;
+  std::vector<ImpactRecord> records;
   int converged_from = -1;  // first impact after which every flight is within tolerance
 };
 
@@ -119,7 +119,7 @@ void check_period_one(PhysicsMode mode, FullSettings full, const char* label) {
   const OrbitRun run = run_open_loop(mode, full, 60.0);
   const auto& impacts = run.result.true_impacts;
   if (run.result.outcome != run::RunOutcome::kCompleted)
-    for (const PhysicsImpact& r : run.records)
+    for (const ImpactRecord& r : run.records)
       std::printf("  t %.4f arm %d at %.4f m, vn %.3f -> %.3f m/s, arm %.4f rad %.3f rad/s\n", r.truth.t_s,
                   r.truth.arm, r.truth.contact_position, r.truth.normal_velocity_before,
                   r.truth.normal_velocity_after, r.truth.arm_position, r.truth.arm_velocity);

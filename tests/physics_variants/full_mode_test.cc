@@ -35,7 +35,7 @@ TEST(VariantFullMode, SquareWedgeImpactIsATwoBodyCollision) {
   const double approach = -impacts[0].normal_velocity_before;
   const double recoil = -(1 + e) * m * approach / (m + M);  // outward: negative intrinsic rate
   const double rate = plant.measure_arms().arms[0].velocity;
-  const PlateImpact& record = plant.impact_records()[0];
+  const ImpactRecord& record = plant.impact_records()[0];
   const double puck_change = (record.after.velocity - record.before.velocity).dot(Eigen::Vector2d(-1, 1).normalized());
   std::printf("approach %.6f m/s: edge recoil %.6f m/s (two-body %.6f), momentum residue %.2e N s\n", approach,
               rate, recoil, m * puck_change + M * rate);

@@ -31,7 +31,7 @@ double horizon(double t_hit, double speed, double e, double g) {
 }
 
 struct Shot {
-  std::vector<PlateImpact> records;
+  std::vector<ImpactRecord> records;
   double exact_instant_s = 0;
   double flight_error_m = 0;  // the object at the end against its exact flight from the impact
 };
@@ -57,7 +57,7 @@ Shot shoot_wedge(PhysicsMode mode, double speed, double rate) {
   testing::drive(plant, command, 1000, static_cast<long>(std::ceil(end / 1e-3)));
   shot.records = plant.impact_records();
   if (!shot.records.empty()) {
-    const PlateImpact& hit = shot.records.front();
+    const ImpactRecord& hit = shot.records.front();
     const double tau = plant.time_s() - hit.truth.t_s;
     const Eigen::Vector2d a(0, -config.plane_gravity_mps2());
     const Eigen::Vector2d exact = hit.after.position + hit.after.velocity * tau + a * (tau * tau / 2);
@@ -85,7 +85,7 @@ Shot drop_ball(PhysicsMode mode, double speed, double rate) {
   testing::drive(plant, command, 1000, static_cast<long>(std::ceil(end / 1e-3)));
   shot.records = plant.impact_records();
   if (!shot.records.empty()) {
-    const PlateImpact& hit = shot.records.front();
+    const ImpactRecord& hit = shot.records.front();
     const double tau = plant.time_s() - hit.truth.t_s;
     const double exact = hit.after.position.y() + hit.after.velocity.y() * tau - config.g_mps2 * tau * tau / 2;
     shot.flight_error_m = std::abs(plant.ball().position.y() - exact);

@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "core/plant.h"
+#include "plant/plant.h"
 
 namespace wiper::physics_variants::testing {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "analytic/motion.h"
-#include "core/plant.h"
+#include "plant/plant.h"
 
 namespace wiper::compare {
 
@@ -62,6 +62,7 @@ class CommandRecordingPlant final : public Plant {
                       std::vector<TrueImpact>& impacts) override;
   std::string lost_reason() const override { return plant_->lost_reason(); }
   PlantSnapshot snapshot() const override { return plant_->snapshot(); }
+  const std::vector<ImpactRecord>& impact_records() const override { return plant_->impact_records(); }
 
  private:
   Plant* plant_;

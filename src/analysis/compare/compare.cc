@@ -15,7 +15,7 @@ namespace {
 
 // The last right impact after which the log still holds three flights: the
 // shots from it, perturbed, stay within the recorded commands.
-std::optional<std::size_t> reference_impact(const std::vector<physics::PhysicsImpact>& records,
+std::optional<std::size_t> reference_impact(const std::vector<ImpactRecord>& records,
                                             const CommandLog& log, double flight_s) {
   for (std::size_t i = records.size(); i-- > 0;)
     if (records[i].truth.arm == index_of(Edge::kRight) && i + 1 < records.size() &&
@@ -44,8 +44,8 @@ Eigen::Vector4d newton_start(const ReturnMapShot& shot, const Eigen::Vector4d& s
 
 JacobianComparison compare_jacobians(const CompareSetup& setup, const SinusoidOrbit& orbit,
                                      const CommandLog& log, const PredictionModels& models,
-                                     const physics::PhysicsImpact& reference,
-                                     const physics::PhysicsImpact& next, const FitOptions& fit) {
+                                     const ImpactRecord& reference,
+                                     const ImpactRecord& next, const FitOptions& fit) {
   const OrbitCoordinates coordinates(models.planar, orbit);
   JacobianComparison out;
   out.reference_t_s = reference.truth.t_s;

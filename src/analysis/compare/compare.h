@@ -43,7 +43,7 @@ struct CompareResult {
   std::string name;
   std::string physics_mode;  // "ideal" or "full"
   run::ClosedLoopResult loop;
-  std::vector<physics::PhysicsImpact> records;
+  std::vector<ImpactRecord> records;
   std::vector<ImpactComparison> impacts;  // impacts 2.. predicted from their predecessors
   ModelErrorStatistics planar_errors, map_errors;                // every impact
   ModelErrorStatistics planar_steady_errors, map_steady_errors;  // the steady window

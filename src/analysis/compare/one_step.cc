@@ -9,13 +9,13 @@ namespace wiper::compare {
 
 namespace {
 
-analytic::PlanarState post_impact_state(const physics::PhysicsImpact& impact) {
+analytic::PlanarState post_impact_state(const ImpactRecord& impact) {
   return {impact.truth.t_s, impact.after.position, impact.after.velocity, static_cast<Edge>(impact.truth.arm)};
 }
 
 }  // namespace
 
-Prediction predict_with_planar(const PredictionModels& models, const physics::PhysicsImpact& from) {
+Prediction predict_with_planar(const PredictionModels& models, const ImpactRecord& from) {
   analytic::PlanarState start = post_impact_state(from);
   // A finite-mass arm recoils from the impact: the physics puck may then sit
   // behind the line of the arm as commanded, where the planar model's ideal
@@ -39,7 +39,7 @@ Prediction predict_with_planar(const PredictionModels& models, const physics::Ph
   return p;
 }
 
-Prediction predict_with_map(const PredictionModels& models, const physics::PhysicsImpact& from) {
+Prediction predict_with_map(const PredictionModels& models, const ImpactRecord& from) {
   const analytic::PlanarGeometry& geometry = models.planar.geometry;
   const Edge edge = static_cast<Edge>(from.truth.arm);
   const analytic::WedgeMapState state = analytic::to_map_state(geometry, post_impact_state(from), edge);
@@ -63,7 +63,7 @@ Prediction predict_with_map(const PredictionModels& models, const physics::Physi
   return p;
 }
 
-OneStepError one_step_error(const Prediction& prediction, const physics::PhysicsImpact& actual) {
+OneStepError one_step_error(const Prediction& prediction, const ImpactRecord& actual) {
   OneStepError error;
   error.status = prediction.status;
   if (!prediction.ok) return error;
@@ -80,7 +80,7 @@ OneStepError one_step_error(const Prediction& prediction, const physics::Physics
 }
 
 std::vector<ImpactComparison> compare_impacts(const PredictionModels& models,
-                                              const std::vector<physics::PhysicsImpact>& records) {
+                                              const std::vector<ImpactRecord>& records) {
   std::vector<ImpactComparison> out;
   for (std::size_t i = 1; i < records.size(); ++i) {
     ImpactComparison c;
@@ -123,7 +123,7 @@ class Accumulator {
 
 template <typename Pick>
 ModelErrorStatistics statistics(const std::vector<ImpactComparison>& impacts,
-                                const std::vector<physics::PhysicsImpact>& records, int first_k, Pick pick) {
+                                const std::vector<ImpactRecord>& records, int first_k, Pick pick) {
   ModelErrorStatistics out;
   Accumulator time, position, before, after;
   for (const ImpactComparison& c : impacts) {
@@ -134,7 +134,7 @@ ModelErrorStatistics statistics(const std::vector<ImpactComparison>& impacts,
       continue;
     }
     ++out.predicted;
-    const physics::PhysicsImpact& actual = records[static_cast<std::size_t>(c.k - 1)];
+    const ImpactRecord& actual = records[static_cast<std::size_t>(c.k - 1)];
     const double speed = actual.before.velocity.norm();
     time.add(e.time_s, c.flight_s);
     position.add(e.position_m, actual.after.position.norm());
@@ -151,12 +151,12 @@ ModelErrorStatistics statistics(const std::vector<ImpactComparison>& impacts,
 }  // namespace
 
 ModelErrorStatistics planar_statistics(const std::vector<ImpactComparison>& impacts,
-                                       const std::vector<physics::PhysicsImpact>& records, int first_k) {
+                                       const std::vector<ImpactRecord>& records, int first_k) {
   return statistics(impacts, records, first_k, [](const ImpactComparison& c) -> const OneStepError& { return c.planar; });
 }
 
 ModelErrorStatistics map_statistics(const std::vector<ImpactComparison>& impacts,
-                                    const std::vector<physics::PhysicsImpact>& records, int first_k) {
+                                    const std::vector<ImpactRecord>& records, int first_k) {
   return statistics(impacts, records, first_k, [](const ImpactComparison& c) -> const OneStepError& { return c.map; });
 }
 

@@ -36,15 +36,15 @@ struct Prediction {
   Eigen::Vector2d velocity_before = Eigen::Vector2d::Zero(), velocity_after = Eigen::Vector2d::Zero();
 };
 
-Prediction predict_with_planar(const PredictionModels& models, const physics::PhysicsImpact& from);
-Prediction predict_with_map(const PredictionModels& models, const physics::PhysicsImpact& from);
+Prediction predict_with_planar(const PredictionModels& models, const ImpactRecord& from);
+Prediction predict_with_map(const PredictionModels& models, const ImpactRecord& from);
 
 struct OneStepError {
   bool ok = false;          // the model predicted an impact on the arm the physics hit
   std::string status;       // the prediction's status, or "other arm"
   double time_s = NAN, position_m = NAN, velocity_before_mps = NAN, velocity_after_mps = NAN;
 };
-OneStepError one_step_error(const Prediction& prediction, const physics::PhysicsImpact& actual);
+OneStepError one_step_error(const Prediction& prediction, const ImpactRecord& actual);
 
 // Impact k (from 1) of the physics, predicted from impact k - 1.
 struct ImpactComparison {
@@ -54,7 +54,7 @@ struct ImpactComparison {
   OneStepError planar, map;
 };
 std::vector<ImpactComparison> compare_impacts(const PredictionModels& models,
-                                              const std::vector<physics::PhysicsImpact>& records);
+                                              const std::vector<ImpactRecord>& records);
 
 // Statistics of one error over the impacts a model predicted.
 struct ErrorStatistics {
@@ -71,8 +71,8 @@ struct ModelErrorStatistics {
 };
 // Over the impacts k >= first_k (the whole run by default).
 ModelErrorStatistics planar_statistics(const std::vector<ImpactComparison>& impacts,
-                                       const std::vector<physics::PhysicsImpact>& records, int first_k = 1);
+                                       const std::vector<ImpactRecord>& records, int first_k = 1);
 ModelErrorStatistics map_statistics(const std::vector<ImpactComparison>& impacts,
-                                    const std::vector<physics::PhysicsImpact>& records, int first_k = 1);
+                                    const std::vector<ImpactRecord>& records, int first_k = 1);
 
 }  // namespace wiper::compare

@@ -53,7 +53,7 @@ ShotResult run_physics_shot(const ShotContext& c, const Eigen::Vector4d& x) {
     }
     ++tick;
   }
-  const physics::PhysicsImpact& hit = plant.impact_records().front();
+  const ImpactRecord& hit = plant.impact_records().front();
   return image_of(c, {hit.truth.t_s, hit.after.position, hit.after.velocity, std::nullopt},
                   static_cast<Edge>(hit.truth.arm));
 }

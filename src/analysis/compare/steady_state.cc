@@ -30,7 +30,7 @@ double contact_distance(const analytic::PlanarGeometry& geometry, Edge edge, con
 
 }  // namespace
 
-std::optional<SteadyState> steady_state(const std::vector<physics::PhysicsImpact>& records,
+std::optional<SteadyState> steady_state(const std::vector<ImpactRecord>& records,
                                         const analytic::PlanarModel& model,
                                         const std::optional<SinusoidOrbit>& orbit) {
   if (records.size() < 8) return std::nullopt;
@@ -40,7 +40,7 @@ std::optional<SteadyState> steady_state(const std::vector<physics::PhysicsImpact
   out.impacts = static_cast<int>(records.size() - first);
   Moments flight, contact[2], phase[2], Vr[2], Vn[2], R[2];
   for (std::size_t i = first; i < records.size(); ++i) {
-    const physics::PhysicsImpact& r = records[i];
+    const ImpactRecord& r = records[i];
     const Edge edge = static_cast<Edge>(r.truth.arm);
     const int e = r.truth.arm;
     flight.add(r.truth.t_s - records[i - 1].truth.t_s);

@@ -32,7 +32,7 @@ struct SteadyState {
 };
 
 // Needs 8 impacts or more (std::nullopt otherwise).
-std::optional<SteadyState> steady_state(const std::vector<physics::PhysicsImpact>& records,
+std::optional<SteadyState> steady_state(const std::vector<ImpactRecord>& records,
                                         const analytic::PlanarModel& model,
                                         const std::optional<SinusoidOrbit>& orbit);
 

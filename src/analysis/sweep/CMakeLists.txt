@@ -6,3 +6,4 @@ add_library(wiper_sweep ${sweep_sources})
 target_link_libraries(wiper_sweep PUBLIC wiper_runner wiper_scenario wiper_report wiper_analytic
                       nlohmann_json::nlohmann_json)
 wiper_configure_target(wiper_sweep)
+wiper_include_root(wiper_sweep PUBLIC)

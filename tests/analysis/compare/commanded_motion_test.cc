@@ -50,9 +50,11 @@ class StubPlant final : public Plant {
   }
   std::string lost_reason() const override { return {}; }
   PlantSnapshot snapshot() const override { return {}; }
+  const std::vector<ImpactRecord>& impact_records() const override { return records_; }
 
  private:
   double t_ = 0.5;
+  std::vector<ImpactRecord> records_;
 };
 
 TEST(CommandRecordingPlant, LogsEachCommandAtTheTimeItIsGiven) {

@@ -7,7 +7,11 @@
 //            until the next tick)
 //   outputs  ArmMeasurement (the arms' own sensors), and the TRUE impacts of the
 //            step, which go to the recorder and to an impact sensor, never to
-//            the controller directly
+//            the controller directly; impact_records(), the object's states at
+//            each impact, for recorders and comparisons
+//
+// This library (wiper_plant) is ground truth: the controllers' library does not
+// link it and cannot include it (tests/barrier proves it).
 //
 // A plant owns its state; its parameters are fixed at construction.
 
@@ -16,19 +20,9 @@
 #include <vector>
 
 #include "core/control_types.h"
+#include "plant/impact_record.h"
 
 namespace wiper {
-
-// Ground truth of one impact, for recorders and sensors.
-struct TrueImpact {
-  double t_s = 0;
-  int arm = 0;
-  double contact_position = 0;         // where on the arm: distance from the pivot [m], or s [m]
-  double normal_velocity_before = 0;   // object relative to the arm, toward it (< 0) [m/s]
-  double normal_velocity_after = 0;    // after the impact (> 0) [m/s]
-  double arm_position = 0;             // intrinsic arm position at the impact
-  double arm_velocity = 0;
-};
 
 // Ground truth of the whole plant at one instant, for recorders and renderers
 // (docs/recording.md; never for controllers). Wedges: the object's centre in
@@ -63,6 +57,11 @@ class Plant {
   virtual std::string lost_reason() const = 0;
   // The true state at time_s(): what a recorder writes, never what a controller sees.
   virtual PlantSnapshot snapshot() const = 0;
+  // Every impact so far with the object's states before and after, in time
+  // order; empty for the plants that do not know them (the maps: B~ flies the
+  // puck in the wedge at rest, the ball map back to the height it left).
+  // Wrappers forward it.
+  virtual const std::vector<ImpactRecord>& impact_records() const = 0;
 };
 
 }  // namespace wiper
