@@ -41,10 +41,10 @@ foreach(source ${sensor_tests})
 endforeach()
 
 # Closed loops: controllers on the analytic plants, through the sensors.
-file(GLOB run_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/run/*_test.cc)
-foreach(source ${run_tests})
+file(GLOB closed_loop_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/*_test.cc)
+foreach(source ${closed_loop_tests})
   get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(run_${stem} LABEL unit SOURCES ${source} LIBS wiper_run wiper_analytic wiper_report)
+  wiper_add_test(closed_loop_${stem} LABEL unit SOURCES ${source} LIBS wiper_closed_loop wiper_analytic wiper_report)
 endforeach()
 
 add_subdirectory(report)

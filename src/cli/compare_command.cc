@@ -50,7 +50,7 @@ int run_compare_command(const CompareRequest& request) {
   } else {
     std::cout << compare::compare_table(result) << "wrote " << dir.string() << "\n";
   }
-  if (result.loop.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
+  if (closed_loop::is_fault(result.loop.outcome)) return kExitFailure;
   return kExitOk;  // a lost puck still compares the impacts it made
 }
 

@@ -15,8 +15,8 @@
 #include "report/atomic_file.h"
 #include "report/csv_table.h"
 #include "report/gnuplot_figure.h"
-#include "run/figure_4_5.h"
-#include "run/figure_7_1.h"
+#include "analysis/figures/figure_4_5.h"
+#include "analysis/figures/figure_7_1.h"
 
 namespace wiper::cli {
 
@@ -42,20 +42,20 @@ void draw(const FigureRequest& request, const report::GnuplotFigure& figure,
 }
 
 Json figure_4_5(const FigureRequest& request, const std::filesystem::path& dir) {
-  run::Figure45Options options;
+  figures::Figure45Options options;
   options.seeds = request.seeds;
   options.validate();
-  const auto rows = run::figure_4_5(options);
+  const auto rows = figures::figure_4_5(options);
   report::CsvTable table({"law", "noise_level", "std_v_over_vstar", "std_spread_over_seeds",
                           "std_g_s_over_vstar2", "seeds", "failed_runs"});
   Json report{{"command", "control figure"}};
   report["parameters"] = {{"figure", "4.5"}, {"seeds", options.seeds}, {"e", options.restitution},
                           {"kappa1", options.kappa1}};
   for (const auto& row : rows) {
-    table.add_row().add(run::to_string(row.law)).add(row.noise_level).add(row.std_velocity)
+    table.add_row().add(figures::to_string(row.law)).add(row.noise_level).add(row.std_velocity)
         .add(row.std_velocity_spread).add(row.std_position).add(row.seeds).add(row.failed_runs);
     if (row.noise_level == options.noise_levels.back())
-      add_quantity(report, std::string(run::to_string(row.law)) + ": std(v/v*) at eps_nl = " +
+      add_quantity(report, std::string(figures::to_string(row.law)) + ": std(v/v*) at eps_nl = " +
                                format_number(row.noise_level),
                    row.std_velocity, "", "Fig. 4.5");
   }
@@ -69,7 +69,7 @@ Json figure_4_5(const FigureRequest& request, const std::filesystem::path& dir) 
                           "dt 2 lc rgb '#888888'"};
   std::string plot = "plot ";
   for (size_t i = 0; i < options.laws.size(); ++i) {
-    const std::string name = run::to_string(options.laws[i]);
+    const std::string name = figures::to_string(options.laws[i]);
     plot += std::string(i ? ", " : "") + "'fig4_5.csv' skip 1 using 2:(strcol(1) eq '" + name +
             "' ? $3 : 1/0) with linespoints lw 2 pt 7 ps 0.5 " + styles[i % 4] + " title '" + name + "'";
   }
@@ -78,7 +78,7 @@ Json figure_4_5(const FigureRequest& request, const std::filesystem::path& dir) 
   return report;
 }
 
-void write_figure_7_1_variant(const std::string& name, const run::Figure71Result& result,
+void write_figure_7_1_variant(const std::string& name, const figures::Figure71Result& result,
                               report::CsvTable& table, Json& report) {
   for (const auto& point : result.points)
     table.add_row().add(name).add(point.k).add(point.arm == 0 ? "right" : "left").add(point.t_s)
@@ -95,11 +95,11 @@ void write_figure_7_1_variant(const std::string& name, const run::Figure71Result
                              "-" + std::to_string(segment.last_impact) + " (" + pattern + " s)",
                  segment.steady_rms_error_s, "s", "Fig. 7.1");
   }
-  report["outcomes"][name] = {{"outcome", run::to_string(result.outcome)}, {"reason", result.reason}};
+  report["outcomes"][name] = {{"outcome", closed_loop::to_string(result.outcome)}, {"reason", result.reason}};
 }
 
 Json figure_7_1(const FigureRequest& request, const std::filesystem::path& dir) {
-  const run::Figure71Comparison both = run::run_figure_7_1_both({});
+  const figures::Figure71Comparison both = figures::run_figure_7_1_both({});
   report::CsvTable table({"variant", "k", "arm", "t_s", "flight_s", "reference_s"});
   Json report{{"command", "control figure"}};
   report["parameters"] = {{"figure", "7.1"}, {"theta_deg", 40.0}, {"omega_radps", 1.1 * M_PI},

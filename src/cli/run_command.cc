@@ -65,8 +65,8 @@ int run_scenario(const RunRequest& request) {
   line.append(", ").append(std::to_string(run.result.true_impacts.size())).append(" impacts; wrote ")
       .append(dir.string()).append("\n");
   std::cout << (request.json ? summary.dump(2) + "\n" : line);
-  if (run.result.outcome == run::RunOutcome::kLost) return kExitPuckLost;
-  if (run.result.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
+  if (run.result.outcome == closed_loop::RunOutcome::kLost) return kExitPuckLost;
+  if (closed_loop::is_fault(run.result.outcome)) return kExitFailure;
   return kExitOk;
 }
 

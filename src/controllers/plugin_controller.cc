@@ -32,7 +32,6 @@ class PluginController final : public Controller {
   PluginController& operator=(const PluginController&) = delete;
 
   void reset(const PlantConstants& c, double t0_s) override {
-    arm_count_ = c.arm_count;
     const wiper_plant_constants constants{static_cast<int>(c.kind), c.arm_count, c.g_mps2,
                                           c.restitution, c.theta_rad, c.pivot_separation_m,
                                           c.arm_length_m, {c.arm_min[0], c.arm_min[1]},
@@ -58,7 +57,6 @@ class PluginController final : public Controller {
   std::shared_ptr<Library> library_;
   const wiper_controller_plugin* table_;
   void* instance_;
-  int arm_count_ = 2;
 };
 
 [[noreturn]] void refuse(const std::string& path, const std::string& reason) {

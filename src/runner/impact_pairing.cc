@@ -24,4 +24,4 @@ std::vector<const ImpactRecord*> records_by_impact(const std::vector<TrueImpact>
   return out;
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -17,4 +17,4 @@ namespace wiper::runner {
 std::vector<const ImpactRecord*> records_by_impact(const std::vector<TrueImpact>& impacts,
                                                    const std::vector<ImpactRecord>& records);
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -270,4 +270,4 @@ std::unique_ptr<Plant> build_plant(const Scenario& s, controllers::Controller* f
                        "a backend that runs for this plant (see docs/scenarios.md)");
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -33,4 +33,4 @@ physics::PhysicsModel physics_model(const scenario::Scenario& scenario);
 std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario,
                                    controllers::Controller* first_command_from = nullptr);
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

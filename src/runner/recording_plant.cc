@@ -47,4 +47,4 @@ void RecordingPlant::finish() {
   if (frames_.empty() || frames_.back().t_s < plant_.time_s()) record();
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

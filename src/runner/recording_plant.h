@@ -49,4 +49,4 @@ class RecordingPlant final : public Plant {
   void record();
 };
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

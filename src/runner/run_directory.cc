@@ -127,7 +127,7 @@ Json summary_json(const ScenarioRun& run) {
   const SteadyState& st = run.steady;
   return Json{{"scenario", run.scenario.name},
               {"outcome", run.verdict},
-              {"loop_outcome", run::to_string(run.result.outcome)},
+              {"loop_outcome", closed_loop::to_string(run.result.outcome)},
               {"reason", run.result.reason},
               {"true_impacts", run.result.true_impacts.size()},
               {"measured_impacts", run.result.measured_impacts.size()},
@@ -171,4 +171,4 @@ void write_run_directory(const ScenarioRun& run, const std::filesystem::path& di
   }
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -19,4 +19,4 @@ nlohmann::json summary_json(const ScenarioRun& run);
 // Throws report::OutputError (unwritable directory, full disk) naming the file.
 void write_run_directory(const ScenarioRun& run, const std::filesystem::path& directory);
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

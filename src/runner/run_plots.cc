@@ -98,4 +98,4 @@ void draw_run_plots(const std::filesystem::path& dir, const ScenarioRun& run, co
   if (inputs.trajectory) draw_arms(dir, run);
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -19,4 +19,4 @@ struct PlotInputs {
 
 void draw_run_plots(const std::filesystem::path& directory, const ScenarioRun& run, const PlotInputs& inputs);
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

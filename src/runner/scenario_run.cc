@@ -45,13 +45,13 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
     plant = build_plant(s, controller.get());
     if (options.record_frames) shadow = shadow_plant(s, *controller, out.ghost_kind);
   } catch (const ControllerStartFailure& failure) {
-    out.result.outcome = run::RunOutcome::kControllerFault;
+    out.result.outcome = closed_loop::RunOutcome::kControllerFault;
     out.result.reason = failure.what();
     out.verdict = "fault";
     return out;
   }
 
-  run::ClosedLoopOptions loop;
+  closed_loop::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;
   loop.duration_s = s.stop.duration_s.value_or(1e9);
   loop.max_impacts = static_cast<int>(std::min<long long>(s.stop.impacts.value_or(1000000000LL), 1000000000LL));
@@ -76,7 +76,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   const double t_start = plant->time_s();
   RecordingPlant recorder(*plant, recording);
   sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
-  out.result = run::run_closed_loop(recorder, *controller, sensor, scenario::controller_constants(s), loop);
+  out.result = closed_loop::run_closed_loop(recorder, *controller, sensor, scenario::controller_constants(s), loop);
   recorder.finish();
   out.frames = recorder.frames();
   out.ghost = recorder.ghost();
@@ -87,4 +87,4 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   return out;
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "plant/plant.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 #include "runner/impact_pairing.h"
 #include "scenario/scenario.h"
 
@@ -51,7 +51,7 @@ struct SteadyState {
 
 struct ScenarioRun {
   scenario::Scenario scenario;
-  run::ClosedLoopResult result;
+  closed_loop::ClosedLoopResult result;
   std::vector<PlantSnapshot> frames;          // empty unless record_frames
   std::string ghost_kind = "none";            // "map", "exact-planar" or "none"
   std::vector<std::optional<PlantSnapshot>> ghost;  // one per frame; empty once the shadow is lost
@@ -70,4 +70,4 @@ struct ScenarioRun {
 // controller fault is an outcome, not an exception.
 ScenarioRun run_scenario(const scenario::Scenario& scenario, const ScenarioRunOptions& options = {});
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -8,23 +8,12 @@
 #include "analytic/planar_model.h"
 #include "analytic/planar_projection.h"
 #include "analytic/wedge_orbits.h"
+#include "core/statistics.h"
 #include "core/units.h"
 
 namespace wiper::runner {
 
 namespace {
-
-struct Moments {
-  double sum = 0, square = 0;
-  int n = 0;
-  void add(double x) {
-    sum += x;
-    square += x * x;
-    ++n;
-  }
-  double mean() const { return n > 0 ? sum / n : NAN; }
-  double std() const { return n > 0 ? std::sqrt(std::max(0.0, square / n - mean() * mean())) : NAN; }
-};
 
 std::optional<double> parameter(const scenario::Scenario& s, const std::string& name) {
   const auto found = s.controller.parameters.find(name);
@@ -102,7 +91,7 @@ SteadyState steady_state(const scenario::Scenario& s, const std::vector<TrueImpa
   SteadyState steady;
   predict(s, steady);
   if (impacts.size() < 8) return steady;
-  const std::size_t first = impacts.size() - impacts.size() / 4;
+  const std::size_t first = steady_window_start(impacts.size());
   const std::optional<double> omega = parameter(s, "omega_radps");
   const double phi0 = omega ? phase_offset(s, steady, *omega, t_start_s) : 0.0;
   Moments flights, flights_after[2], positions[2], phases[2];
@@ -138,9 +127,9 @@ SteadyState steady_state(const scenario::Scenario& s, const std::vector<TrueImpa
   return steady;
 }
 
-std::string verdict(const run::ClosedLoopResult& result, const SteadyState& steady) {
-  if (result.outcome == run::RunOutcome::kLost) return "lost";
-  if (result.outcome == run::RunOutcome::kControllerFault) return "fault";
+std::string verdict(const closed_loop::ClosedLoopResult& result, const SteadyState& steady) {
+  if (result.outcome == closed_loop::RunOutcome::kLost) return "lost";
+  if (closed_loop::is_fault(result.outcome)) return "fault";
   bool settled = steady.impacts > 0;
   for (int edge = 0; edge < 2; ++edge) {
     const double mean = steady.flight_after_mean_s[edge], spread = steady.flight_after_std_s[edge];
@@ -149,4 +138,4 @@ std::string verdict(const run::ClosedLoopResult& result, const SteadyState& stea
   return settled ? "stabilised" : "completed";
 }
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

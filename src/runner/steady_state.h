@@ -18,6 +18,6 @@ SteadyState steady_state(const scenario::Scenario& scenario, const std::vector<T
                          double t_start_s);
 
 // "stabilised", "lost", "fault" or "completed" (scenario_run.h).
-std::string verdict(const run::ClosedLoopResult& result, const SteadyState& steady);
+std::string verdict(const closed_loop::ClosedLoopResult& result, const SteadyState& steady);
 
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -9,7 +9,7 @@
 
 #include "controllers/controller.h"
 #include "controllers/registry.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 #include "runner/plant_builder.h"
 #include "scenario/loader.h"
 #include "scenario/tree.h"
@@ -28,17 +28,17 @@ inline std::unique_ptr<controllers::Controller> builtin_controller(const scenari
 }
 
 // The loop as runner/scenario_run.cc runs it, without recording.
-inline run::ClosedLoopResult run_loop(const scenario::Scenario& s, controllers::Controller& controller) {
+inline closed_loop::ClosedLoopResult run_loop(const scenario::Scenario& s, controllers::Controller& controller) {
   const std::unique_ptr<Plant> plant = runner::build_plant(s, &controller);
   sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
-  run::ClosedLoopOptions loop;
+  closed_loop::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;
   loop.duration_s = s.stop.duration_s.value_or(1e9);
   loop.max_impacts = static_cast<int>(s.stop.impacts.value_or(1000000000LL));
-  return run::run_closed_loop(*plant, controller, sensor, scenario::controller_constants(s), loop);
+  return closed_loop::run_closed_loop(*plant, controller, sensor, scenario::controller_constants(s), loop);
 }
 
-inline run::ClosedLoopResult run_loop(const scenario::Scenario& s) {
+inline closed_loop::ClosedLoopResult run_loop(const scenario::Scenario& s) {
   const auto controller = builtin_controller(s);
   return run_loop(s, *controller);
 }

@@ -26,13 +26,13 @@ motors: {torque_limit_nm: )")
 
 TEST(PlantFaults, SaturatedMotorsLoseThePuckWithAReason) {
   const auto nominal = run_loop(scenario_from(physics_juggling(20)));
-  ASSERT_EQ(nominal.outcome, run::RunOutcome::kCompleted) << nominal.reason;
+  ASSERT_EQ(nominal.outcome, closed_loop::RunOutcome::kCompleted) << nominal.reason;
   ASSERT_GE(nominal.true_impacts.size(), 10u);
   // 0.2 N m cannot swing a 4 kg arm through 9 deg at 1.1 pi rad/s (it needs a few N m).
   const auto weak = run_loop(scenario_from(physics_juggling(0.2)));
   // Measured: the arms cannot even hold their line, the puck falls past a
   // pivot at t = 1.5 s before any impact.
-  EXPECT_EQ(weak.outcome, run::RunOutcome::kLost) << weak.reason;
+  EXPECT_EQ(weak.outcome, closed_loop::RunOutcome::kLost) << weak.reason;
   EXPECT_NE(weak.reason.find("puck"), std::string::npos) << weak.reason;
   EXPECT_TRUE(std::isfinite(weak.end_time_s));
   // Saturation shows in the impacts: the arms meet the puck elsewhere, or not at all.
@@ -54,7 +54,7 @@ TEST(PlantFaults, AnEscapingPuckIsLostWithTheReasonOnEveryBackend) {
                                      .append("initial: {throw: {position_m: [0.1, 0.3], velocity_mps: [3, 6]}}\n")
                                      .append("stop: {duration_s: 10}\n"));
     const auto result = run_loop(s);
-    EXPECT_EQ(result.outcome, run::RunOutcome::kLost) << result.reason;
+    EXPECT_EQ(result.outcome, closed_loop::RunOutcome::kLost) << result.reason;
     EXPECT_FALSE(result.reason.empty());
     EXPECT_LT(result.end_time_s, 5.0);
   }
@@ -69,7 +69,7 @@ initial: {orbit: {n: 1, m: 1, perturbation: 0.4}}
 stop: {impacts: 300}
 )");
   const auto result = run_loop(s);
-  EXPECT_EQ(result.outcome, run::RunOutcome::kLost) << result.reason;
+  EXPECT_EQ(result.outcome, closed_loop::RunOutcome::kLost) << result.reason;
   EXPECT_NE(result.reason.find("puck"), std::string::npos) << result.reason;
 }
 

@@ -49,15 +49,15 @@ std::unique_ptr<controllers::Controller> isolated(const scenario::Scenario& s, d
 
 bool no_child_left() { return ::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD; }
 
-void expect_fault(const run::ClosedLoopResult& result, const std::string& reason_part) {
-  EXPECT_EQ(result.outcome, run::RunOutcome::kControllerFault) << result.reason;
+void expect_fault(const closed_loop::ClosedLoopResult& result, const std::string& reason_part) {
+  EXPECT_EQ(result.outcome, closed_loop::RunOutcome::kControllerFault) << result.reason;
   EXPECT_NE(result.reason.find(reason_part), std::string::npos) << result.reason;
 }
 
 TEST(PluginFaultsInProcess, AWellBehavedFaultyPluginCompletes) {
   const auto s = faulty_plugin_scenario("none", "tick", 1);
   const auto result = run_loop(s, *in_process(s));
-  EXPECT_NE(result.outcome, run::RunOutcome::kControllerFault) << result.reason;
+  EXPECT_NE(result.outcome, closed_loop::RunOutcome::kControllerFault) << result.reason;
   EXPECT_FALSE(result.true_impacts.empty());  // the scenario does reach an impact
 }
 
@@ -140,7 +140,7 @@ TEST(PluginFaultsIsolated, AFaultAtTheFirstResetIsAControllerFault) {
   const auto thrown = faulty_plugin_scenario("throw", "reset", 1);
   const runner::ScenarioRun run = runner::run_scenario(thrown);
   EXPECT_EQ(run.verdict, "fault");
-  EXPECT_EQ(run.result.outcome, run::RunOutcome::kControllerFault);
+  EXPECT_EQ(run.result.outcome, closed_loop::RunOutcome::kControllerFault);
   EXPECT_NE(run.result.reason.find("thrown as asked"), std::string::npos) << run.result.reason;
 }
 

@@ -48,11 +48,11 @@ std::string sensor_for(const std::string& kind, double rate) {
   return "late_probability: " + r + ", late_delay_s: 0.05";
 }
 
-void expect_clear_status(const run::ClosedLoopResult& result) {
-  EXPECT_NE(result.outcome, run::RunOutcome::kControllerFault) << result.reason;
-  if (result.outcome == run::RunOutcome::kLost) {
+void expect_clear_status(const closed_loop::ClosedLoopResult& result) {
+  EXPECT_NE(result.outcome, closed_loop::RunOutcome::kControllerFault) << result.reason;
+  if (result.outcome == closed_loop::RunOutcome::kLost) {
     EXPECT_FALSE(result.reason.empty());
-  } else if (result.outcome == run::RunOutcome::kCompleted) {
+  } else if (result.outcome == closed_loop::RunOutcome::kCompleted) {
     EXPECT_EQ(result.true_impacts.size(), 200u);
   }
   EXPECT_TRUE(std::isfinite(result.end_time_s));
@@ -74,7 +74,7 @@ TEST(SensorFaults, EveryRateOfEveryFaultEndsWithAClearStatus) {
 TEST(SensorFaults, TheSensorMissesTheFractionItIsAskedTo) {
   for (const double p : {0.01, 0.05, 0.10}) {
     const auto result = run_loop(scenario_from(with_sensor(kSinusoidal, sensor_for("missed", p), 3)));
-    ASSERT_EQ(result.outcome, run::RunOutcome::kCompleted) << result.reason;
+    ASSERT_EQ(result.outcome, closed_loop::RunOutcome::kCompleted) << result.reason;
     const double n = static_cast<double>(result.true_impacts.size());
     const double missed = n - static_cast<double>(result.measured_impacts.size());
     EXPECT_NEAR(missed / n, p, 5 * std::sqrt(p * (1 - p) / n)) << p;
@@ -83,7 +83,7 @@ TEST(SensorFaults, TheSensorMissesTheFractionItIsAskedTo) {
 
 TEST(SensorFaults, TheSensorlessSinusoidIgnoresEveryDetectionFault) {
   const auto ideal = run_loop(scenario_from(kSinusoidal));
-  ASSERT_EQ(ideal.outcome, run::RunOutcome::kCompleted) << ideal.reason;
+  ASSERT_EQ(ideal.outcome, closed_loop::RunOutcome::kCompleted) << ideal.reason;
   const auto faulty = run_loop(scenario_from(with_sensor(
       kSinusoidal, "miss_probability: 0.1, false_rate_hz: 0.1, late_probability: 0.1, latency_s: 0.01", 5)));
   ASSERT_EQ(faulty.true_impacts.size(), ideal.true_impacts.size());

@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
         options.overrides.push_back("stop.impacts=" + std::to_string(request.impacts));
         options.overrides.push_back("stop.duration_s=");  // impacts alone end a run
         const scenario::Scenario s = scenario::load_scenario(request.scenario_file, options);
-        const run::ClosedLoopResult result = faults::run_loop(s);
+        const closed_loop::ClosedLoopResult result = faults::run_loop(s);
         std::printf("%s,%s,%d,%s,%zu\n", request.label.c_str(), format_number(rate).c_str(), seed,
-                    run::to_string(result.outcome), result.true_impacts.size());
+                    closed_loop::to_string(result.outcome), result.true_impacts.size());
         std::fflush(stdout);
       }
   } catch (const std::exception& error) {

@@ -36,7 +36,7 @@
 #include "controllers/registry.h"
 #include "physics/physics_plant.h"
 #include "start_on_command.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
 namespace wiper::physics {
 namespace {
@@ -88,7 +88,7 @@ PhysicsPlantConfig thrown_puck(PhysicsMode mode, FullSettings full) {
 }
 
 struct OrbitRun {
-  run::ClosedLoopResult result;
+  closed_loop::ClosedLoopResult result;
   std::vector<ImpactRecord> records;
   int converged_from = -1;  // first impact after which every flight is within tolerance
 };
@@ -100,10 +100,10 @@ OrbitRun run_open_loop(PhysicsMode mode, FullSettings full, double duration_s,
   PhysicsPlant plant(config);
   auto controller = sinusoidal();
   sensors::ImpactSensor sensor(sensors::ImpactSensorModel{}, 2);  // ideal
-  run::ClosedLoopOptions options;
+  closed_loop::ClosedLoopOptions options;
   options.duration_s = duration_s;
   OrbitRun out;
-  out.result = run::run_closed_loop(plant, *controller, sensor, plant.nominal_constants(), options);
+  out.result = closed_loop::run_closed_loop(plant, *controller, sensor, plant.nominal_constants(), options);
   out.records = plant.impact_records();
   const auto& impacts = out.result.true_impacts;
   out.converged_from = static_cast<int>(impacts.size());
@@ -118,12 +118,12 @@ OrbitRun run_open_loop(PhysicsMode mode, FullSettings full, double duration_s,
 void check_period_one(PhysicsMode mode, FullSettings full, const char* label) {
   const OrbitRun run = run_open_loop(mode, full, 60.0);
   const auto& impacts = run.result.true_impacts;
-  if (run.result.outcome != run::RunOutcome::kCompleted)
+  if (run.result.outcome != closed_loop::RunOutcome::kCompleted)
     for (const ImpactRecord& r : run.records)
       std::printf("  t %.4f arm %d at %.4f m, vn %.3f -> %.3f m/s, arm %.4f rad %.3f rad/s\n", r.truth.t_s,
                   r.truth.arm, r.truth.contact_position, r.truth.normal_velocity_before,
                   r.truth.normal_velocity_after, r.truth.arm_position, r.truth.arm_velocity);
-  ASSERT_EQ(run.result.outcome, run::RunOutcome::kCompleted) << run.result.reason;
+  ASSERT_EQ(run.result.outcome, closed_loop::RunOutcome::kCompleted) << run.result.reason;
   ASSERT_GE(impacts.size(), 60u) << label;
   const std::size_t n = impacts.size();
   double flight = 0, distance[2] = {0, 0}, spin[2] = {0, 0};
@@ -164,13 +164,13 @@ TEST(OpenLoopOrbit, FullModeWithDefaultArmsLosesThePuck) {
   const OrbitRun run = run_open_loop(PhysicsMode::kFull, {}, 60.0);
   std::printf("full, defaults: %s after %zu impacts\n", run.result.reason.c_str(),
               run.result.true_impacts.size());
-  EXPECT_EQ(run.result.outcome, run::RunOutcome::kLost);
+  EXPECT_EQ(run.result.outcome, closed_loop::RunOutcome::kLost);
   EXPECT_LT(run.result.true_impacts.size(), 20u);
 
   const OrbitRun strong = run_open_loop(PhysicsMode::kFull, {0.3, 500.0, 1.0}, 60.0);
   std::printf("full, 1 kg arms, 500 N m: %s after %zu impacts\n", strong.result.reason.c_str(),
               strong.result.true_impacts.size());
-  EXPECT_EQ(strong.result.outcome, run::RunOutcome::kLost);
+  EXPECT_EQ(strong.result.outcome, closed_loop::RunOutcome::kLost);
 
   const PhysicsModel defaults;
   const double r = 0.918;  // the orbit's impact distance (ideal run above)
@@ -181,7 +181,7 @@ TEST(OpenLoopOrbit, FullModeWithDefaultArmsLosesThePuck) {
   const OrbitRun exact = run_open_loop(PhysicsMode::kIdeal, {}, 60.0, e_eff);
   std::printf("ideal, e = %.3f: %s after %zu impacts\n", e_eff, exact.result.reason.c_str(),
               exact.result.true_impacts.size());
-  EXPECT_EQ(exact.result.outcome, run::RunOutcome::kLost);
+  EXPECT_EQ(exact.result.outcome, closed_loop::RunOutcome::kLost);
 }
 
 }  // namespace

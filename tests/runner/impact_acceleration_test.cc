@@ -54,8 +54,8 @@ TEST(ImpactAcceleration, TheAcceleratingBranchAmplifiesJitterAndLosesThePuck) {
   const ScenarioRun decelerating = run_period_one(-1, 0.001, 1), accelerating = run_period_one(1, 0.001, 1);
   std::printf("[measured] 1 ms jitter: flight spread %.2e s decelerating, %.2e s accelerating\n",
               spread(decelerating), spread(accelerating));
-  ASSERT_EQ(decelerating.result.outcome, run::RunOutcome::kCompleted);
-  ASSERT_EQ(accelerating.result.outcome, run::RunOutcome::kCompleted);
+  ASSERT_EQ(decelerating.result.outcome, closed_loop::RunOutcome::kCompleted);
+  ASSERT_EQ(accelerating.result.outcome, closed_loop::RunOutcome::kCompleted);
   EXPECT_GT(spread(accelerating), 5.0 * spread(decelerating));
   // 5 ms: the decelerating branch keeps every seed's puck for 1000 impacts, the
   // accelerating one loses every one.
@@ -64,9 +64,9 @@ TEST(ImpactAcceleration, TheAcceleratingBranchAmplifiesJitterAndLosesThePuck) {
     std::printf("[measured] 5 ms jitter, seed %d: decelerating %zu impacts (%s), accelerating %zu (%s)\n", seed,
                 kept.result.true_impacts.size(), kept.verdict.c_str(), lost.result.true_impacts.size(),
                 lost.verdict.c_str());
-    EXPECT_EQ(kept.result.outcome, run::RunOutcome::kCompleted);
+    EXPECT_EQ(kept.result.outcome, closed_loop::RunOutcome::kCompleted);
     EXPECT_EQ(kept.result.true_impacts.size(), 1000u);
-    EXPECT_EQ(lost.result.outcome, run::RunOutcome::kLost);
+    EXPECT_EQ(lost.result.outcome, closed_loop::RunOutcome::kLost);
   }
 }
 
@@ -78,10 +78,10 @@ TEST(ImpactAcceleration, OnThePhysicsTheAcceleratingBranchIsLostWhenTheLoopClose
               accelerating.result.reason.c_str());
   EXPECT_EQ(decelerating.verdict, "stabilised");
   EXPECT_NEAR(decelerating.steady.flight_mean_s, 0.9090909090909091, 1e-3);
-  ASSERT_EQ(accelerating.result.outcome, run::RunOutcome::kLost);
+  ASSERT_EQ(accelerating.result.outcome, closed_loop::RunOutcome::kLost);
   // The loop closes at impact 10 (open_loop_impacts); the puck does not survive it long.
   EXPECT_LE(accelerating.result.true_impacts.size(), 20u);
 }
 
 }  // namespace
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

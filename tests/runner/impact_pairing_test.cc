@@ -60,4 +60,4 @@ TEST(RecordsByImpact, BothArmsAtOneInstantPairByArm) {
 }
 
 }  // namespace
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -215,4 +215,4 @@ TEST(ImpactsCsv, BallRowsHoldTheBallOnThePaddlesAxis) {
 }
 
 }  // namespace
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

@@ -30,4 +30,4 @@ TEST(SteadyStatePhase, APhaseOffsetDoesNotMoveTheMeasuredImpactPhase) {
 }
 
 }  // namespace
-}  // namespace wiper::runner
+}  // namespace wiper::closed_loopner

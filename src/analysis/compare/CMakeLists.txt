@@ -5,6 +5,6 @@
 file(GLOB compare_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(wiper_compare ${compare_sources})
 target_link_libraries(wiper_compare PUBLIC wiper_runner wiper_physics wiper_analytic wiper_report
-                      wiper_run wiper_controllers wiper_sensors wiper_scenario nlohmann_json::nlohmann_json)
+                      wiper_closed_loop wiper_controllers wiper_sensors wiper_scenario nlohmann_json::nlohmann_json)
 wiper_configure_target(wiper_compare)
 wiper_include_root(wiper_compare PUBLIC)

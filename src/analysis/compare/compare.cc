@@ -92,7 +92,7 @@ CompareResult run_compare(const CompareSetup& setup, const CompareOptions& optio
   controllers::register_builtin_controllers(registry);
   const auto controller = registry.create(setup.controller, PlantKind::kWiper);
   sensors::ImpactSensor sensor(setup.sensor, 2);
-  out.loop = run::run_closed_loop(recording, *controller, sensor, setup.controller_constants, setup.loop);
+  out.loop = closed_loop::run_closed_loop(recording, *controller, sensor, setup.controller_constants, setup.loop);
   out.records = plant.impact_records();
   if (log.empty()) {
     out.notes.push_back("the run gave no command: nothing to compare");

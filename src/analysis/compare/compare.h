@@ -19,7 +19,7 @@
 #include "analysis/compare/one_step.h"
 #include "analysis/compare/return_map_fit.h"
 #include "analysis/compare/steady_state.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
 namespace wiper::compare {
 
@@ -42,7 +42,7 @@ struct JacobianComparison {
 struct CompareResult {
   std::string name;
   std::string physics_mode;  // "ideal" or "full"
-  run::ClosedLoopResult loop;
+  closed_loop::ClosedLoopResult loop;
   std::vector<ImpactRecord> records;
   std::vector<ImpactComparison> impacts;  // impacts 2.. predicted from their predecessors
   ModelErrorStatistics planar_errors, map_errors;                // every impact

@@ -87,7 +87,7 @@ std::string eigenvalue_text(const std::complex<double>& z) {
 
 Json compare_json(const CompareResult& r) {
   Json j{{"scenario", r.name}, {"physics_mode", r.physics_mode},
-         {"outcome", run::to_string(r.loop.outcome)}, {"reason", r.loop.reason},
+         {"outcome", closed_loop::to_string(r.loop.outcome)}, {"reason", r.loop.reason},
          {"impacts", r.records.size()}, {"end_time_s", r.loop.end_time_s},
          {"one_step", {{"exact_planar", model_json(r.planar_errors)}, {"map", model_json(r.map_errors)}}},
          {"notes", r.notes}};
@@ -140,7 +140,7 @@ std::string eigenvalues_csv(const CompareResult& r) {
 }
 
 std::string compare_table(const CompareResult& r) {
-  std::string out = "compare " + r.name + " (physics " + r.physics_mode + "): " + run::to_string(r.loop.outcome);
+  std::string out = "compare " + r.name + " (physics " + r.physics_mode + "): " + closed_loop::to_string(r.loop.outcome);
   if (!r.loop.reason.empty()) out.append(" (").append(r.loop.reason).append(")");
   out.append(", ").append(std::to_string(r.records.size())).append(" impacts\n\none-step errors, max |prediction - physics| (relative)\n");
   report::TextTable errors({"model", "window", "predicted", "failed", "time [s]", "position [m]", "v before [m/s]", "v after [m/s]"});

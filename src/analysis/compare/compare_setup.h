@@ -17,7 +17,7 @@
 #include "controllers/registry.h"
 #include "core/control_types.h"
 #include "physics/physics_plant.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 #include "scenario/scenario.h"
 #include "sensors/impact_sensor.h"
 
@@ -40,7 +40,7 @@ struct CompareSetup {
   controllers::ControllerSpec controller;
   PlantConstants controller_constants;     // what the controller is told
   sensors::ImpactSensorModel sensor;
-  run::ClosedLoopOptions loop;
+  closed_loop::ClosedLoopOptions loop;
   std::optional<SinusoidOrbit> orbit;      // empty: no orbit to compare with...
   std::string orbit_note;                  // ...and why
 };

@@ -3,23 +3,12 @@
 #include <cmath>
 
 #include "analytic/planar_projection.h"
+#include "core/statistics.h"
 #include "core/units.h"
 
 namespace wiper::compare {
 
 namespace {
-
-struct Moments {
-  int n = 0;
-  double sum = 0, square = 0;
-  void add(double v) {
-    ++n;
-    sum += v;
-    square += v * v;
-  }
-  double mean() const { return n ? sum / n : NAN; }
-  double std() const { return n ? std::sqrt(std::max(0.0, square / n - mean() * mean())) : NAN; }
-};
 
 // The contact point's distance from the pivot, along the arm as it is at mu = 0
 // (the orbit's impacts have mu = 0; elsewhere the arm's rotation is small).
@@ -35,7 +24,7 @@ std::optional<SteadyState> steady_state(const std::vector<ImpactRecord>& records
                                         const std::optional<SinusoidOrbit>& orbit) {
   if (records.size() < 8) return std::nullopt;
   SteadyState out;
-  const std::size_t first = records.size() - records.size() / 4;
+  const std::size_t first = steady_window_start(records.size());
   out.first_k = static_cast<int>(first) + 1;
   out.impacts = static_cast<int>(records.size() - first);
   Moments flight, contact[2], phase[2], Vr[2], Vn[2], R[2];

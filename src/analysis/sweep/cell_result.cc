@@ -72,7 +72,7 @@ CellResult cell_result(const PlannedCell& cell, const runner::ScenarioRun& run) 
   out.hash = cell.hash;
   out.values = cell.values;
   out.derived = cell.derived;
-  out.outcome = run::to_string(run.result.outcome);
+  out.outcome = closed_loop::to_string(run.result.outcome);
   out.verdict = run.verdict;
   out.reason = run.result.reason;
   out.true_impacts = static_cast<long long>(run.result.true_impacts.size());

@@ -18,7 +18,7 @@ struct CellResult {
   int index = 0;
   std::string hash;
   KeyValues values, derived;
-  // completed, lost, controller-fault (the loop's), refused (the cell cannot
+  // completed, lost, controller-fault, plant-fault, sensor-fault (the loop's), refused (the cell cannot
   // run: its orbit does not exist), crashed (its process died on a signal).
   std::string outcome;
   // stabilised, completed, lost, fault (runner/scenario_run.h), refused, crashed.

@@ -47,7 +47,7 @@ CompareSetup lever_exact(double amplitude_deg, int impacts, double perturbation)
 
 TEST(CompareIdeal, ExactPlanarModelPredictsEveryImpactToRounding) {
   const CompareResult r = run(test::sinusoid_setup(PhysicsMode::kIdeal, 3.0, 60));
-  ASSERT_EQ(r.loop.outcome, run::RunOutcome::kCompleted) << r.loop.reason;
+  ASSERT_EQ(r.loop.outcome, closed_loop::RunOutcome::kCompleted) << r.loop.reason;
   ASSERT_EQ(r.records.size(), 60u);
   const ModelErrorStatistics& s = r.planar_errors;
   EXPECT_EQ(s.predicted, 59);
@@ -131,7 +131,7 @@ TEST(CompareIdeal, PhysicsJacobianIsTheExactPlanarModelsAndNearTheMaps) {
 // machine, whose contacts are nearer the pivots than the map assumes, holds it.
 TEST(CompareIdeal, AtNineDegreesThePhysicsOrbitIsStableWhereTheMapsIsNot) {
   const CompareResult r = run(test::sinusoid_setup(PhysicsMode::kIdeal, 9.0, 60), true);
-  ASSERT_EQ(r.loop.outcome, run::RunOutcome::kCompleted) << r.loop.reason;
+  ASSERT_EQ(r.loop.outcome, closed_loop::RunOutcome::kCompleted) << r.loop.reason;
   ASSERT_TRUE(r.jacobian);
   ASSERT_TRUE(r.jacobian->physics.ok) << r.jacobian->physics.reason;
   print_spectra(*r.jacobian);

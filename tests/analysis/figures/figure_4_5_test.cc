@@ -1,5 +1,5 @@
 // Fig. 4.5: the variability of the blind laws under observer noise (4.24).
-#include "run/figure_4_5.h"
+#include "analysis/figures/figure_4_5.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "core/parameter_error.h"
 
-namespace wiper::run {
+namespace wiper::figures {
 namespace {
 
 // The thesis (Section 4.3.2): gamma_dyn gives quasi-zero variance of v/v*,
@@ -64,4 +64,4 @@ TEST(Figure45, RefusesBadOptions) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::figures

@@ -8,7 +8,7 @@
 
 #include "analytic/plants.h"
 #include "controllers/controller.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
 namespace example {
 
@@ -57,7 +57,7 @@ class PhaseLockedSinusoid : public wiper::controllers::Controller {
 
 }  // namespace example
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 // Thrown from the paddle 3% faster than the period-one orbit's v*, and out of
@@ -92,4 +92,4 @@ TEST(WorkedExample, LocksTheImpactsOntoTheTargetPhase) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

@@ -1,4 +1,4 @@
-#include "run/figure_7_1.h"
+#include "analysis/figures/figure_7_1.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "core/parameter_error.h"
 #include "sensors/impact_sensor.h"
 
-namespace wiper::run {
+namespace wiper::figures {
 
 namespace {
 
@@ -93,7 +93,7 @@ void add_segments(const controllers::ReferenceSchedule& schedule, Figure71Result
 
 // S_ddot = R mu_ddot/alpha at the true impacts of the closed-loop period-one
 // stretch's last half, and the largest |mu| at closed-loop impacts.
-void add_impact_kinematics(const ClosedLoopResult& run, const CommandLog& log,
+void add_impact_kinematics(const closed_loop::ClosedLoopResult& run, const CommandLog& log,
                            const Figure71Options& o, Figure71Result& result) {
   const double theta = deg_to_rad(o.theta_deg), alpha = std::tan(theta);
   const int first = std::max(o.open_loop_impacts + 2, 26), last = 49;
@@ -147,7 +147,7 @@ analytic::WiperMapPlantConfig plant_config(const Figure71Options& o, const Plant
   return config;
 }
 
-void add_points(const ClosedLoopResult& run, const controllers::ReferenceSchedule& reference,
+void add_points(const closed_loop::ClosedLoopResult& run, const controllers::ReferenceSchedule& reference,
                 int impacts, Figure71Result& result) {
   for (size_t i = 0; i < run.measured_impacts.size() && static_cast<int>(i) < impacts; ++i) {
     const int k = static_cast<int>(i) + 1;
@@ -176,11 +176,11 @@ Figure71Result run_figure_7_1(const Figure71Options& o) {
   const std::unique_ptr<controllers::Controller> controller = registry.create(spec, PlantKind::kWiper);
   CommandLog log(*controller);
   sensors::ImpactSensor sensor(sensors::ImpactSensorModel{}, 2);
-  ClosedLoopOptions options;
+  closed_loop::ClosedLoopOptions options;
   options.tick_s = o.tick_s;
   options.duration_s = 10.0 * o.impacts * kPi / o.omega_radps;
   options.max_impacts = o.impacts + 1;  // the last one is measured at the tick after it
-  const ClosedLoopResult run = run_closed_loop(plant, log, sensor, constants, options);
+  const closed_loop::ClosedLoopResult run = closed_loop::run_closed_loop(plant, log, sensor, constants, options);
   result.outcome = run.outcome;
   result.reason = run.reason;
   if (const auto* wiper = dynamic_cast<const controllers::WiperBlindController*>(controller.get()))
@@ -198,4 +198,4 @@ Figure71Comparison run_figure_7_1_both(const Figure71Options& options) {
   return {run_figure_7_1(quoted), run_figure_7_1(matched)};
 }
 
-}  // namespace wiper::run
+}  // namespace wiper::figures

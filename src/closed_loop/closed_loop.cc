@@ -1,17 +1,25 @@
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
 #include <cmath>
 #include <exception>
+#include <string>
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 
 const char* to_string(RunOutcome outcome) {
   switch (outcome) {
     case RunOutcome::kCompleted: return "completed";
     case RunOutcome::kLost: return "lost";
     case RunOutcome::kControllerFault: return "controller-fault";
+    case RunOutcome::kPlantFault: return "plant-fault";
+    case RunOutcome::kSensorFault: return "sensor-fault";
   }
   return "?";
+}
+
+bool is_fault(RunOutcome outcome) {
+  return outcome == RunOutcome::kControllerFault || outcome == RunOutcome::kPlantFault ||
+         outcome == RunOutcome::kSensorFault;
 }
 
 namespace {
@@ -33,6 +41,26 @@ ArmCommand within_range(ArmCommand command, const PlantConstants& constants) {
   return command;
 }
 
+// A part of the loop failed: which one, and why.
+struct LoopFault {
+  RunOutcome outcome;
+  std::string reason;
+};
+
+// Runs `call`, turning its exception into the fault of the part it belongs to.
+template <typename Call>
+auto blame(RunOutcome part, const char* name, Call&& call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const std::exception& error) {
+    throw LoopFault{part, std::string("the ") + name + " failed: " + error.what()};
+  }
+}
+
+constexpr RunOutcome kController = RunOutcome::kControllerFault;
+constexpr RunOutcome kPlant = RunOutcome::kPlantFault;
+constexpr RunOutcome kSensor = RunOutcome::kSensorFault;
+
 }  // namespace
 
 ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
@@ -46,18 +74,19 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
   std::vector<ImpactEvent> ready;
   std::vector<TrueImpact> fresh;
   try {
-    controller.reset(controller_constants, t_start);
+    blame(kController, "controller", [&] { controller.reset(controller_constants, t_start); });
     // Ticks are counted, not accumulated, so that time carries no rounding drift.
     for (long tick = 0;; ++tick) {
       const double t = t_start + static_cast<double>(tick) * options.tick_s;
       if (t >= t_stop || static_cast<int>(result.true_impacts.size()) >= options.max_impacts) break;
       ready.clear();
-      sensor.collect(t, ready);
+      blame(kSensor, "sensor", [&] { sensor.collect(t, ready); });
       for (const ImpactEvent& event : ready) {
-        controller.on_impact(event);
+        blame(kController, "controller", [&] { controller.on_impact(event); });
         result.measured_impacts.push_back(event);
       }
-      ArmCommand command = controller.on_tick(plant.measure_arms());
+      const ArmMeasurement arms = blame(kPlant, "plant", [&] { return plant.measure_arms(); });
+      ArmCommand command = blame(kController, "controller", [&] { return controller.on_tick(arms); });
       if (!is_finite(command, limits.arm_count)) {
         result.outcome = RunOutcome::kControllerFault;
         result.reason = "the controller returned a non-finite command at t = " + std::to_string(t) + " s";
@@ -68,11 +97,12 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
         command = within_range(command, limits);
       }
       fresh.clear();
-      const PlantStatus status =
-          plant.advance(t_start + static_cast<double>(tick + 1) * options.tick_s, command, fresh);
+      const double t_next = t_start + static_cast<double>(tick + 1) * options.tick_s;
+      const PlantStatus status = blame(kPlant, "plant", [&] { return plant.advance(t_next, command, fresh); });
       for (const TrueImpact& impact : fresh) {
-        sensor.observe(impact);
+        // The impact happened whatever the sensor makes of it: recorded first.
         result.true_impacts.push_back(impact);
+        blame(kSensor, "sensor", [&] { sensor.observe(impact); });
       }
       if (status == PlantStatus::kLost) {
         result.outcome = RunOutcome::kLost;
@@ -80,12 +110,12 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
         break;
       }
     }
-  } catch (const std::exception& error) {
-    result.outcome = RunOutcome::kControllerFault;
-    result.reason = std::string("the controller failed: ") + error.what();
+  } catch (const LoopFault& fault) {
+    result.outcome = fault.outcome;
+    result.reason = fault.reason;
   }
   result.end_time_s = plant.time_s();
   return result;
 }
 
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

@@ -15,9 +15,9 @@
 #include "controllers/ball_controller.h"
 #include "controllers/registry.h"
 #include "core/units.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 constexpr double kG = 9.81;
@@ -201,4 +201,4 @@ TEST(BallFaults, FeedbackLawsAbsorbLateDetections) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

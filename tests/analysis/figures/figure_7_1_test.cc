@@ -1,14 +1,14 @@
 // Fig. 7.1 on the rotational map: wiper_feedback tracks the reference flight
 // times (period-one, then the small and the large period-two) through the
 // ideal sensor, with the amplitude as quoted (A = 9 deg) and the gamma_dyn one.
-#include "run/figure_7_1.h"
+#include "analysis/figures/figure_7_1.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 
-namespace wiper::run {
+namespace wiper::figures {
 namespace {
 
 void print(const char* label, const Figure71Result& r) {
@@ -47,7 +47,7 @@ Figure71Result* Figure71::pattern_ = nullptr;
 
 TEST_F(Figure71, RunsTheWholeScheduleInClosedLoop) {
   for (const Figure71Result* r : {&both_->quoted, &both_->gamma_dyn, pattern_}) {
-    EXPECT_EQ(r->outcome, RunOutcome::kCompleted) << r->reason;
+    EXPECT_EQ(r->outcome, closed_loop::RunOutcome::kCompleted) << r->reason;
     EXPECT_EQ(r->points.size(), 130u);
     EXPECT_EQ(r->controller_fallbacks, 0);
     ASSERT_EQ(r->segments.size(), 3u);
@@ -106,4 +106,4 @@ TEST_F(Figure71, AmplitudeSetsTheImpactAccelerationButNotTheFlightsOnTheMap) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::figures

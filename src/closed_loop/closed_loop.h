@@ -12,7 +12,7 @@
 #include "plant/plant.h"
 #include "sensors/impact_sensor.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 
 struct ClosedLoopOptions {
   double tick_s = 1e-3;       // control period
@@ -24,7 +24,12 @@ enum class RunOutcome {
   kCompleted,        // reached the duration or the impact count
   kLost,             // the plant lost the object (reason from the plant)
   kControllerFault,  // the controller threw, or returned a non-finite command
+  kPlantFault,       // the plant threw: a model or solver failure, not a lost object
+  kSensorFault,      // the impact sensor threw
 };
+// Any of the three faults: the run stopped because a part failed, not because
+// of the physics.
+bool is_fault(RunOutcome outcome);
 const char* to_string(RunOutcome outcome);
 
 struct ClosedLoopResult {
@@ -37,10 +42,12 @@ struct ClosedLoopResult {
 };
 
 // Runs until the options' limits or a fault; the controller is reset with
-// `controller_constants` (the estimates it is allowed to know).
+// `controller_constants` (the estimates it is allowed to know). An exception
+// from the plant, the sensor or the controller ends the run with that part's
+// fault and its message as the reason; what was recorded so far is kept.
 ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
                                  sensors::ImpactSensor& sensor,
                                  const PlantConstants& controller_constants,
                                  const ClosedLoopOptions& options);
 
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

@@ -9,9 +9,9 @@
 #include "analytic/plants.h"
 #include "controllers/ball_controller.h"
 #include "controllers/registry.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 constexpr double kG = 9.81;
@@ -199,4 +199,4 @@ TEST(DeadbeatIntegral, ConvergesInThreeImpactsAfterTheObserver) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

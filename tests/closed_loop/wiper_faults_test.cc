@@ -21,9 +21,9 @@
 #include "controllers/registry.h"
 #include "controllers/wiper_blind_controller.h"
 #include "core/units.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 constexpr double kOmega = 1.1 * kPi, kHalfPeriod = kPi / kOmega;
@@ -204,4 +204,4 @@ TEST(WiperFaults, HandMadeFaultsAreBridgedRejectedOrRevised) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

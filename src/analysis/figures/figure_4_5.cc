@@ -1,4 +1,4 @@
-#include "run/figure_4_5.h"
+#include "analysis/figures/figure_4_5.h"
 
 #include <cmath>
 #include <limits>
@@ -7,9 +7,9 @@
 #include "analytic/plants.h"
 #include "controllers/registry.h"
 #include "core/parameter_error.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::figures {
 
 namespace {
 
@@ -84,13 +84,13 @@ bool figure_4_5_run(const Figure45Options& options, Figure45Law law, double nois
   auto controller = registry.create(law_spec(options, law, noise_level, seed), PlantKind::kBall);
   sensors::ImpactSensor sensor({}, 1);
   const int impacts = options.transient_impacts + options.measured_impacts;
-  ClosedLoopOptions loop;
+  closed_loop::ClosedLoopOptions loop;
   loop.tick_s = options.tick_s;
   loop.max_impacts = impacts;
   loop.duration_s = 4.0 * impacts * 2.0 * v_star / options.g_mps2;
-  const ClosedLoopResult result =
-      run_closed_loop(plant, *controller, sensor, plant.nominal_constants(), loop);
-  if (result.outcome != RunOutcome::kCompleted ||
+  const closed_loop::ClosedLoopResult result =
+      closed_loop::run_closed_loop(plant, *controller, sensor, plant.nominal_constants(), loop);
+  if (result.outcome != closed_loop::RunOutcome::kCompleted ||
       static_cast<int>(result.true_impacts.size()) < impacts)
     return false;
   std::vector<double> velocity, position;
@@ -140,4 +140,4 @@ std::vector<Figure45Row> figure_4_5(const Figure45Options& options) {
   return rows;
 }
 
-}  // namespace wiper::run
+}  // namespace wiper::figures

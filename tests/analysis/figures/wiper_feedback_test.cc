@@ -8,9 +8,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "run/figure_7_1.h"
+#include "analysis/figures/figure_7_1.h"
 
-namespace wiper::run {
+namespace wiper::figures {
 namespace {
 
 double worst_error(const Figure71Result& r, int from, int to) {
@@ -24,7 +24,7 @@ TEST(WiperFeedback, FullFeedbackSettlesEachPatternWithinTenImpacts) {
   Figure71Options o;
   o.kappa_fb = 1.0;
   const Figure71Result r = run_figure_7_1(o);
-  ASSERT_EQ(r.outcome, RunOutcome::kCompleted) << r.reason;
+  ASSERT_EQ(r.outcome, closed_loop::RunOutcome::kCompleted) << r.reason;
   const double p1 = worst_error(r, 13, 48), small = worst_error(r, 60, 88), large = worst_error(r, 100, 130);
   const double switched = worst_error(r, 50, 51);
   std::printf("[measured] kappa_fb = 1: largest flight error %.1e s (period-one, 13-48), %.1e s at "
@@ -42,7 +42,7 @@ TEST(WiperFeedback, CatchesAPuckThrownOffTheOrbit) {
     o.kappa_fb = kappa;
     o.start_Vn_scale = 1.05;  // 5 % too fast: the open-loop sinusoid catches it
     const Figure71Result r = run_figure_7_1(o);
-    ASSERT_EQ(r.outcome, RunOutcome::kCompleted) << r.reason;
+    ASSERT_EQ(r.outcome, closed_loop::RunOutcome::kCompleted) << r.reason;
     const double early = worst_error(r, 12, 29), late = worst_error(r, 30, 48);
     std::printf("[measured] thrown 5 %% fast, kappa_fb = %.1f: largest flight error %.1e s over "
                 "impacts 12-29, %.1e s over 30-48; fallbacks %d\n", kappa, early, late,
@@ -53,4 +53,4 @@ TEST(WiperFeedback, CatchesAPuckThrownOffTheOrbit) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::figures

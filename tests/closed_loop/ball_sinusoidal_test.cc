@@ -8,9 +8,9 @@
 #include "analytic/wedge_orbits.h"
 #include "controllers/registry.h"
 #include "core/units.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 std::string exact(double value) {
@@ -136,4 +136,4 @@ TEST(SinusoidalWiper, PeriodOneOrbitAttractsAPerturbedStart) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

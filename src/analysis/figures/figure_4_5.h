@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace wiper::run {
+namespace wiper::figures {
 
 enum class Figure45Law { kBlindMirror, kGammaZero, kGammaStat, kGammaDyn };
 const char* to_string(Figure45Law law);  // "blind_mirror", "gamma_0", "gamma_stat", "gamma_dyn"
@@ -60,4 +60,4 @@ struct Figure45Sample {
 bool figure_4_5_run(const Figure45Options& options, Figure45Law law, double noise_level,
                     std::uint64_t seed, Figure45Sample& sample);
 
-}  // namespace wiper::run
+}  // namespace wiper::figures

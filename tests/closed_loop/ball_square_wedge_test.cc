@@ -11,9 +11,9 @@
 #include "controllers/ball_controller.h"
 #include "controllers/registry.h"
 #include "core/units.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 struct AxisImpacts {
@@ -138,4 +138,4 @@ TEST(SinusoidalSquareWedge, ImpactsKeepThePhaseShiftOf71) {
 }
 
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop

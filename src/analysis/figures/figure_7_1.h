@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "core/units.h"
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
-namespace wiper::run {
+namespace wiper::figures {
 
 struct Figure71Options {
   double theta_deg = 40.0;
@@ -59,7 +59,7 @@ struct Figure71Segment {
 };
 
 struct Figure71Result {
-  RunOutcome outcome = RunOutcome::kCompleted;
+  closed_loop::RunOutcome outcome = closed_loop::RunOutcome::kCompleted;
   std::string reason;
   double amplitude_deg = 0;               // the amplitude used (gamma_dyn resolved)
   double gamma_dyn_mps2 = 0;              // (4.21), scaled as S_ddot
@@ -79,4 +79,4 @@ struct Figure71Comparison {
 };
 Figure71Comparison run_figure_7_1_both(const Figure71Options& options);
 
-}  // namespace wiper::run
+}  // namespace wiper::figures

@@ -1,4 +1,4 @@
-#include "run/closed_loop.h"
+#include "closed_loop/closed_loop.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "analytic/plants.h"
 
-namespace wiper::run {
+namespace wiper::closed_loop {
 namespace {
 
 // A controller that holds its arms and remembers what it was given.
@@ -120,5 +120,61 @@ TEST(ClosedLoop, ALostPlantEndsTheRunAndKeepsTheRecord) {
   EXPECT_EQ(result.true_impacts.size(), 1u);
 }
 
+// A plant that fails at its n-th step, after the ball's real steps before it.
+class FailingPlant final : public Plant {
+ public:
+  FailingPlant(Plant& inner, int fail_at_step) : inner_(inner), fail_at_step_(fail_at_step) {}
+  PlantConstants nominal_constants() const override { return inner_.nominal_constants(); }
+  double time_s() const override { return inner_.time_s(); }
+  ArmMeasurement measure_arms() const override { return inner_.measure_arms(); }
+  PlantStatus advance(double t_end_s, const ArmCommand& command, std::vector<TrueImpact>& impacts) override {
+    if (++steps_ == fail_at_step_) throw std::runtime_error("solver diverged");
+    return inner_.advance(t_end_s, command, impacts);
+  }
+  std::string lost_reason() const override { return inner_.lost_reason(); }
+  PlantSnapshot snapshot() const override { return inner_.snapshot(); }
+  const std::vector<ImpactRecord>& impact_records() const override { return inner_.impact_records(); }
+
+ private:
+  Plant& inner_;
+  int fail_at_step_;
+  int steps_ = 0;
+};
+
+// A controller that throws at its first impact.
+class ThrowsOnImpact : public Recorder {
+ public:
+  void on_impact(const ImpactEvent&) override { throw std::runtime_error("no estimate yet"); }
+};
+
+TEST(ClosedLoop, APlantThatThrowsIsAPlantFaultAndKeepsTheImpactsSoFar) {
+  auto ball = dropped_ball();
+  FailingPlant plant(ball, 2000);  // 2 s in: the ball has bounced by then
+  Recorder controller;
+  sensors::ImpactSensor sensor(sensors::ImpactSensorModel{}, 1);
+  ClosedLoopOptions options;
+  options.duration_s = 3.0;
+  const ClosedLoopResult result = run_closed_loop(plant, controller, sensor, plant.nominal_constants(), options);
+  EXPECT_EQ(result.outcome, RunOutcome::kPlantFault);
+  EXPECT_STREQ(to_string(result.outcome), "plant-fault");
+  EXPECT_EQ(result.reason, "the plant failed: solver diverged");
+  EXPECT_FALSE(result.true_impacts.empty());
+  EXPECT_NEAR(result.end_time_s, 1.999, 1e-9);
+  EXPECT_TRUE(is_fault(result.outcome));
+}
+
+TEST(ClosedLoop, AControllerThatThrowsIsAControllerFaultNotThePlants) {
+  auto plant = dropped_ball();
+  ThrowsOnImpact controller;
+  sensors::ImpactSensor sensor(sensors::ImpactSensorModel{}, 1);
+  ClosedLoopOptions options;
+  options.duration_s = 3.0;
+  const ClosedLoopResult result = run_closed_loop(plant, controller, sensor, plant.nominal_constants(), options);
+  EXPECT_EQ(result.outcome, RunOutcome::kControllerFault);
+  EXPECT_EQ(result.reason, "the controller failed: no estimate yet");
+  EXPECT_EQ(result.true_impacts.size(), 1u);
+  EXPECT_FALSE(is_fault(RunOutcome::kLost));
+}
+
 }  // namespace
-}  // namespace wiper::run
+}  // namespace wiper::closed_loop
