@@ -64,6 +64,73 @@ double brent_root(const std::function<double(double)>& f, double a, double b, do
 
 namespace {
 
+// The minimum of |f| on [a, b] by golden section (f of one sign at a and b).
+double golden_minimum_of_modulus(const std::function<double(double)>& f, double a, double b,
+                                 double x_tolerance) {
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - ratio * (b - a), d = a + ratio * (b - a);
+  double fc = std::abs(f(c)), fd = std::abs(f(d));
+  for (int i = 0; i < 200 && b - a > x_tolerance; ++i) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - ratio * (b - a);
+      fc = std::abs(f(c));
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + ratio * (b - a);
+      fd = std::abs(f(d));
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+bool continuous_between(double fa, double fb, double jump_limit) {
+  return std::isfinite(fa) && std::isfinite(fb) && std::abs(fa - fb) < jump_limit;
+}
+
+}  // namespace
+
+std::vector<double> sampled_roots(const std::function<double(double)>& f, double lo, double hi,
+                                  int samples, double jump_limit, double x_tolerance,
+                                  bool open_ends) {
+  std::vector<double> roots;
+  const int first = open_ends ? 1 : 0, last = open_ends ? samples - 1 : samples;
+  double x0 = NAN, f0 = NAN, x1 = NAN, f1 = NAN;  // the two previous samples
+  for (int i = first; i <= last; ++i) {
+    const double x = i == samples ? hi : lo + (hi - lo) * i / samples;
+    const double value = f(x);
+    if (value == 0.0) {
+      roots.push_back(x);
+    } else if (continuous_between(f1, value, jump_limit) && f1 != 0.0 &&
+               (f1 < 0) != (value < 0)) {
+      roots.push_back(brent_root(f, x1, x, f1, value, x_tolerance));
+    } else if (continuous_between(f0, f1, jump_limit) && continuous_between(f1, value, jump_limit) &&
+               (f0 < 0) == (f1 < 0) && (f1 < 0) == (value < 0) && f0 != 0.0 &&
+               std::abs(f1) < std::abs(f0) && std::abs(f1) < std::abs(value)) {
+      // A dip toward zero at x1: two roots may hide between x0 and x.
+      const double xm = golden_minimum_of_modulus(f, x0, x, x_tolerance);
+      const double fm = f(xm);
+      if (fm == 0.0) {
+        roots.push_back(xm);
+      } else if ((fm < 0) != (f1 < 0)) {
+        roots.push_back(brent_root(f, x0, xm, f0, fm, x_tolerance));
+        roots.push_back(brent_root(f, xm, x, fm, value, x_tolerance));
+      }
+    }
+    x0 = x1;
+    f0 = f1;
+    x1 = x;
+    f1 = value;
+  }
+  return roots;
+}
+
+namespace {
+
 // The extremum of h inside [a, b], where h' changes sign.
 double extremum_time(const GapFunction& h, double a, double b, double rate_a, double rate_b,
                      double tolerance) {

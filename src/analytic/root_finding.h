@@ -4,6 +4,7 @@
 // body and a surface, positive while apart).
 
 #include <functional>
+#include <vector>
 
 namespace wiper::analytic {
 
@@ -13,6 +14,21 @@ namespace wiper::analytic {
 // than about (log2 of the bracket / tolerance)^2 evaluations.
 double brent_root(const std::function<double(double)>& f, double a, double b, double fa,
                   double fb, double x_tolerance);
+
+// Every root of f on [lo, hi], found by sampling f at samples + 1 equally
+// spaced points (only the interior ones when `open_ends`, for an f undefined at
+// the ends) and running Brent on each sign change. A pair of roots between two
+// samples (f dips through zero and back: a fold) is found too: where |f| has a
+// local minimum at a sample without a sign change, the minimum is located by
+// golden section and, if f changes sign there, both roots are bracketed by it.
+// f must be finite and continuous except for jumps larger than `jump_limit`
+// (the wrap of an angle at +-pi), which are not roots. A function defined only
+// on part of the interval must be continued across the edge of its domain
+// before it comes here (a NaN would hide a root within one sample of the
+// edge); the caller then checks each root against the domain. Roots increase.
+std::vector<double> sampled_roots(const std::function<double(double)>& f, double lo, double hi,
+                                  int samples, double jump_limit, double x_tolerance,
+                                  bool open_ends = true);
 
 // A gap function h(t) and its time derivative.
 struct GapSample {

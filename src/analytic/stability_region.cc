@@ -1,6 +1,7 @@
 #include "analytic/stability_region.h"
 
 #include <cmath>
+#include <limits>
 
 #include "analytic/return_map.h"
 #include "core/parameter_error.h"
@@ -53,11 +54,20 @@ AmplitudeScan stable_amplitudes(const WedgeModel& model, Actuation actuation, Or
   AmplitudeScan scan;
   const ScanTarget target{model, actuation, label, omega_radps, settings.rho};
   // With rho known (period-one, or given) the orbit exists above a known
-  // minimum; otherwise the scan starts at zero and the phase relation decides.
+  // minimum; otherwise above the phase relation's existence limit, found on the
+  // edge of its domain (a sample grid alone would miss a stable sliver there).
   const bool rho_known = settings.rho || label.is_period_one();
-  const double start =
-      rho_known ? minimum_amplitude(model, actuation, label, omega_radps, settings.rho.value_or(1.0))
-                : 0.0;
+  double start = 0.0;
+  if (rho_known) {
+    start = minimum_amplitude(model, actuation, label, omega_radps, settings.rho.value_or(1.0));
+  } else {
+    const auto limit = phase_relation_existence_limit(model, actuation, label, omega_radps);
+    if (!limit) {
+      scan.minimum_amplitude = std::numeric_limits<double>::quiet_NaN();
+      return scan;
+    }
+    start = limit->amplitude;
+  }
   scan.minimum_amplitude = start;
   const double span = settings.max_amplitude - start;
   if (!(span > 0.0)) return scan;
@@ -73,7 +83,7 @@ AmplitudeScan stable_amplitudes(const WedgeModel& model, Actuation actuation, Or
       // Right at the existence limit the edge does not decelerate (phi* = 0)
       // and an eigenvalue is 1: the interval opens there if it is stable just above.
       const double just_above = start * (1.0 + 1e-9);
-      const double low = i == 1 && rho_known && is_stable(target, just_above)
+      const double low = i == 1 && is_stable(target, just_above)
                              ? start
                              : refine_edge(target, amplitude, i == 1 ? just_above : previous_amplitude,
                                            settings.refinements);

@@ -15,7 +15,9 @@ struct AmplitudeInterval {
 };
 
 struct AmplitudeScan {
-  double minimum_amplitude = 0;  // existence limit (period-one: (6.58))
+  // Existence limit: (6.58) for period-one orbits, the phase relation's
+  // (phase_relation_existence_limit) otherwise; NaN when the orbit never exists.
+  double minimum_amplitude = 0;
   std::vector<AmplitudeInterval> stable;  // disjoint, increasing
 };
 

@@ -60,33 +60,51 @@ double phase_mismatch(const PhaseCosines& c, OrbitLabel label, double rho) {
   return wrap_to_pi(right_phase(c) + (2 * label.m - 1) * rho * kPi - left_phase(c));
 }
 
+// acos continued beyond [-1, 1] as a continuous, strictly decreasing function
+// (-acosh above 1, pi + acosh below -1), so that the phase relation has no hole
+// at the edge of its domain. Only roots inside the domain are orbits: each is
+// checked with the true arccos afterwards.
+double continued_acos(double c) {
+  if (c > 1.0) return -std::acosh(c);
+  if (c < -1.0) return kPi + std::acosh(-c);
+  return std::acos(c);
+}
+
+constexpr int kRhoSamples = 4000;
+// The mismatch is an angle wrapped to [-pi, pi]: a jump of more than pi
+// between two samples is the wrap, not a crossing.
+constexpr double kWrapJump = kPi;
+// How closely a root must satisfy the relation. Not 1e-9: at the domain's
+// edge acos has infinite slope, and a cosine rounded by 3e-16 off -1 moves the
+// phase by sqrt(2 * 3e-16) = 2.6e-8 rad (the square wedge's rho = 1 at its
+// limit). 1e-7 rad is still 6e-6 deg of phase.
+constexpr double kPhaseTolerance = 1e-7;
+
+double rho_max_of(OrbitLabel label) { return 2.0 * label.n / (2 * label.m - 1); }
+
+// A root of the continued relation is an orbit when both cosines are in the
+// arccos domain and the true relation holds there.
+bool is_orbit_root(const PhaseCosines& c, OrbitLabel label, double rho) {
+  return arccos_domain(c.right) && arccos_domain(c.left) &&
+         std::abs(phase_mismatch(c, label, rho)) <= kPhaseTolerance;
+}
+
 double solve_rho(const WedgeModel& model, Actuation actuation, OrbitLabel label, double amplitude,
                  double omega) {
-  const double rho_max = 2.0 * label.n / (2 * label.m - 1);
-  auto mismatch = [&](double rho) {
-    const OrbitKinematics kin = orbit_kinematics(model, label, omega, rho);
-    const PhaseCosines c = phase_cosines(model, actuation, kin, amplitude);
-    if (!arccos_domain(c.right) || !arccos_domain(c.left))
-      return std::numeric_limits<double>::quiet_NaN();
-    return phase_mismatch(c, label, rho);
+  const auto cosines = [&](double rho) {
+    return phase_cosines(model, actuation, orbit_kinematics(model, label, omega, rho), amplitude);
   };
-  constexpr int kSamples = 4000;
+  // The phase relation with both branches continued across the domain edge.
+  const auto continued_mismatch = [&](double rho) {
+    const PhaseCosines c = cosines(rho);
+    return wrap_to_pi(continued_acos(c.right) + (2 * label.m - 1) * rho * kPi +
+                      continued_acos(c.left));
+  };
   double best = std::numeric_limits<double>::quiet_NaN();
-  double previous_rho = 0, previous = std::numeric_limits<double>::quiet_NaN();
-  for (int i = 1; i < kSamples; ++i) {
-    const double rho = rho_max * i / kSamples;
-    const double value = mismatch(rho);
-    double root = std::numeric_limits<double>::quiet_NaN();
-    if (value == 0.0) {
-      root = rho;
-    } else if (!std::isnan(previous) && !std::isnan(value) && (previous < 0) != (value < 0) &&
-               std::abs(previous - value) < kPi) {  // a crossing, not a wrap of the angle
-      root = brent_root(mismatch, previous_rho, rho, previous, value, 1e-15);
-    }
-    if (!std::isnan(root) && (std::isnan(best) || std::abs(root - 1.0) < std::abs(best - 1.0)))
-      best = root;
-    previous_rho = rho;
-    previous = value;
+  for (const double root :
+       sampled_roots(continued_mismatch, 0.0, rho_max_of(label), kRhoSamples, kWrapJump, 1e-15)) {
+    if (!is_orbit_root(cosines(root), label, root)) continue;
+    if (std::isnan(best) || std::abs(root - 1.0) < std::abs(best - 1.0)) best = root;
   }
   return best;
 }
@@ -207,6 +225,86 @@ double minimum_amplitude(const WedgeModel& model, Actuation actuation, OrbitLabe
   return std::max(std::abs(c.right), std::abs(c.left));
 }
 
+namespace {
+
+// The smallest amplitude at which `rho` satisfies the phase relation, or
+// +infinity. The cosines scale as 1 / A, so with u = 1 / A the relation is
+// acos(c_r u) + (2m - 1) rho pi + acos(c_l u) = 0 (mod 2 pi), defined for
+// u in (0, u_edge], u_edge = 1 / A_edge(rho); its largest root in u, the edge
+// itself included in the bracket, is the answer.
+double smallest_amplitude_at(const WedgeModel& model, Actuation actuation, OrbitLabel label,
+                             double omega_radps, double rho) {
+  const PhaseCosines unit =
+      phase_cosines(model, actuation, orbit_kinematics(model, label, omega_radps, rho), 1.0);
+  const double u_edge = 1.0 / std::max(std::abs(unit.right), std::abs(unit.left));
+  const auto relation = [&](double u) {
+    return phase_mismatch({unit.right * u, unit.left * u}, label, rho);
+  };
+  // The edge itself may be the root (the square wedge's rho = 1 satisfies the
+  // relation at every amplitude).
+  if (std::abs(relation(u_edge)) <= kPhaseTolerance) return 1.0 / u_edge;
+  constexpr int kSamples = 64;
+  const std::vector<double> roots =
+      sampled_roots(relation, 0.0, u_edge, kSamples, kWrapJump, 1e-15 * u_edge, false);
+  for (auto root = roots.rbegin(); root != roots.rend(); ++root) {
+    if (*root > 0.0 && std::abs(relation(*root)) <= kPhaseTolerance) return 1.0 / *root;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+std::optional<ExistenceLimit> phase_relation_existence_limit(const WedgeModel& model,
+                                                             Actuation actuation, OrbitLabel label,
+                                                             double omega_radps) {
+  model.validate();
+  label.validate();
+  // The limit is the minimum over rho of the smallest amplitude that rho
+  // admits: on the domain's edge (A = A_edge(rho)) or at a fold of the roots.
+  const double rho_max = rho_max_of(label);
+  const auto amplitude_at = [&](double rho) {
+    return smallest_amplitude_at(model, actuation, label, omega_radps, rho);
+  };
+  int best = -1;
+  double best_amplitude = std::numeric_limits<double>::infinity();
+  for (int i = 1; i < kRhoSamples; ++i) {
+    const double amplitude = amplitude_at(rho_max * i / kRhoSamples);
+    if (amplitude < best_amplitude) {
+      best_amplitude = amplitude;
+      best = i;
+    }
+  }
+  if (best < 0) return std::nullopt;
+  // Golden section between the grid neighbours of the best sample.
+  double a = rho_max * (best - 1) / kRhoSamples, b = rho_max * (best + 1) / kRhoSamples;
+  if (best == 1) a = 0.5 * rho_max / kRhoSamples;
+  if (best == kRhoSamples - 1) b = rho_max * (kRhoSamples - 0.5) / kRhoSamples;
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - ratio * (b - a), d = a + ratio * (b - a);
+  double fc = amplitude_at(c), fd = amplitude_at(d);
+  for (int i = 0; i < 100 && b - a > 1e-14; ++i) {
+    if (fc < fd) {
+      b = d;
+      d = c;
+      fd = fc;
+      c = b - ratio * (b - a);
+      fc = amplitude_at(c);
+    } else {
+      a = c;
+      c = d;
+      fc = fd;
+      d = a + ratio * (b - a);
+      fd = amplitude_at(d);
+    }
+  }
+  ExistenceLimit limit{best_amplitude, rho_max * best / kRhoSamples};
+  for (const double rho : {c, d}) {
+    const double amplitude = amplitude_at(rho);
+    if (amplitude < limit.amplitude) limit = {amplitude, rho};
+  }
+  return limit;
+}
+
 SinusoidalOrbit sinusoidal_orbit(const WedgeModel& model, Actuation actuation, OrbitLabel label,
                                  double amplitude, double omega_radps, std::optional<double> rho) {
   model.validate();
@@ -244,7 +342,7 @@ SinusoidalOrbit sinusoidal_orbit(const WedgeModel& model, Actuation actuation, O
   orbit.phase_right_rad = right_phase(c);
   orbit.phase_left_rad = left_phase(c);
   const double mismatch = phase_mismatch(c, label, *rho);
-  if (std::abs(mismatch) > 1e-9)
+  if (std::abs(mismatch) > kPhaseTolerance)
     throw ParameterError("rho", format_number(*rho),
                          "a value satisfying the phase relation (6.52)",
                          "phase mismatch " + format_number(mismatch) + " rad");

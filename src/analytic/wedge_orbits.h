@@ -85,7 +85,9 @@ struct SinusoidalOrbit {
 // and their phase from (6.58) (rotational) or its linear counterpart. Period-two
 // orbits take rho from the phase relation (6.52), solved on the decelerating
 // branches (the root nearest rho = 1), unless `rho` is given; then the phase
-// relation is checked. Throws ParameterError when the orbit does not exist:
+// relation is checked. The relation is solved with its arccos continued across
+// the domain edge (a root within one sample of the edge is still bracketed) and
+// each root is checked against the true relation. Throws ParameterError when the orbit does not exist:
 // an amplitude below the physical minimum (the arccos argument of (6.53)/(6.58)
 // above 1), or no rho satisfying the phase relation.
 SinusoidalOrbit sinusoidal_orbit(const WedgeModel& model, Actuation actuation, OrbitLabel label,
@@ -97,6 +99,21 @@ SinusoidalOrbit sinusoidal_orbit(const WedgeModel& model, Actuation actuation, O
 // period-one orbit (rho = 1) that of (6.58).
 double minimum_amplitude(const WedgeModel& model, Actuation actuation, OrbitLabel label,
                          double omega_radps, double rho = 1.0);
+
+// The existence limit of an orbit whose rho comes from the phase relation
+// (6.52): the smallest amplitude at which the relation has a root on the
+// decelerating branches. For each rho the cosines scale as 1 / A, so the
+// smallest amplitude A(rho) that satisfies the relation is a 1D root in 1 / A
+// whose bracket includes the domain's edge A_edge(rho) (where the larger cosine
+// is 1); the limit is the minimum of A(rho) over rho, at the edge or at a fold
+// of two roots. nullopt when no rho admits any amplitude.
+struct ExistenceLimit {
+  double amplitude = 0;  // rad or m
+  double rho = 1;
+};
+std::optional<ExistenceLimit> phase_relation_existence_limit(const WedgeModel& model,
+                                                             Actuation actuation, OrbitLabel label,
+                                                             double omega_radps);
 
 // The impact states of a sinusoidal orbit, right impact first (at t = phi_right / omega).
 WedgeMapState orbit_state_right(const SinusoidalOrbit& orbit);

@@ -126,7 +126,7 @@ TEST(CellDerivations, PhasesNeedAnOrbitStartAndAnOrbitThatExists) {
   thrown.initial.kind = scenario::InitialKind::kThrow;
   EXPECT_THROW(derived_values(derive, thrown), scenario::ScenarioError);  // the sweep file's fault
   scenario::Scenario low = period_two_cell();
-  low.controller.parameters["amplitude_deg"] = "7.4";  // below the orbit's minimum, 7.444 deg
+  low.controller.parameters["amplitude_deg"] = "7.35";  // below the orbit's minimum, 7.394 deg
   EXPECT_THROW(derived_values(derive, low), ParameterError);  // the cell's: refused
 }
 
