@@ -11,6 +11,7 @@
 #include "cli/analytic_commands.h"
 #include "cli/ball_report.h"
 #include "cli/exit_codes.h"
+#include "cli/planar_fixed_point_report.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 
@@ -20,10 +21,7 @@ namespace {
 
 Json wedge_fixed_point(const ModelOptions& options) {
   using namespace analytic;
-  if (options.kind == ModelKind::kPlanar)
-    throw ParameterError("model", "planar", "rotational, linear, ball or ball-map",
-                         "the exact planar model has no closed-form fixed point; use "
-                         "`analytic iterate --model planar`");
+  if (options.kind == ModelKind::kPlanar) return planar_fixed_point_report(options);
   const WedgeModel model = options.wedge_model();
   const OrbitLabel label = options.label();
   const Actuation actuation =
@@ -50,6 +48,16 @@ Json wedge_fixed_point(const ModelOptions& options) {
   add_quantity(report, "rho", kin.rho, "", rotational && !label.is_period_one() ? "(6.52)" : "(6.44)");
   add_quantity(report, "minimum amplitude", rotational ? rad_to_deg(minimum) : minimum,
                rotational ? "deg" : "m", "(6.58)");
+  if (!label.is_period_one() && !options.rho) {
+    // The phase relation's own limit (the orbit exists above it), found on the
+    // edge of the arccos domain.
+    const auto limit =
+        phase_relation_existence_limit(model, actuation, label, options.omega_radps);
+    if (limit)
+      add_quantity(report, "existence limit of (6.52)",
+                   rotational ? rad_to_deg(limit->amplitude) : limit->amplitude,
+                   rotational ? "deg" : "m", "(6.52)");
+  }
   add_quantity(report, "|Vn| after right impact", kin.Vn_right, "m/s (scaled)", "(6.48)");
   add_quantity(report, "|Vn| after left impact", kin.Vn_left, "m/s (scaled)", "(6.49)");
   add_quantity(report, "Vr after right impact", kin.Vr_right, "m/s (scaled)", "(6.50)");

@@ -39,6 +39,18 @@ analytic::WedgeModel ModelOptions::wedge_model() const {
   return model;
 }
 
+analytic::PlanarModel ModelOptions::planar_model() const {
+  analytic::PlanarModel model;
+  model.geometry.theta_rad = deg_to_rad(theta_deg);
+  model.geometry.pivot_separation_m = pivot_separation_m;
+  model.geometry.puck_radius_m = puck_radius_m;
+  model.geometry.edge_length_m = arm_length_m;
+  model.restitution = restitution;
+  model.g_mps2 = gravity();
+  model.validate();
+  return model;
+}
+
 analytic::OrbitLabel ModelOptions::label() const {
   analytic::OrbitLabel label{n, m};
   label.validate();
@@ -72,7 +84,7 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
   command.add_option("--model", options.kind,
                      "rotational (Wiper, map B~ 6.60), linear (parallel edges, map B 6.3), "
                      "ball (exact 1D ball 3.4-3.6), ball-map (small-amplitude ball map), "
-                     "planar (exact planar Wiper, 5.1-5.2; iterate only)")
+                     "planar (exact planar Wiper, 5.1-5.2; fixed-point and iterate)")
       ->transform(CLI::CheckedTransformer(kinds, CLI::ignore_case))
       ->capture_default_str();
   command.add_option("--theta-deg", options.theta_deg, "edge angle with the vertical [deg], (0, 90)")

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "analytic/planar_model.h"
 #include "analytic/wedge_model.h"
 #include "analytic/wedge_orbits.h"
 
@@ -39,6 +40,7 @@ struct ModelOptions {
 
   double gravity() const;
   analytic::WedgeModel wedge_model() const;  // validated
+  analytic::PlanarModel planar_model() const;  // validated; the geometry options above
   analytic::OrbitLabel label() const;
   // The amplitude in the model's unit (rad or m); throws ParameterError if the
   // model's amplitude option is missing or the other one was given.

@@ -19,18 +19,6 @@ namespace {
 
 using namespace analytic;
 
-PlanarModel planar_model(const ModelOptions& options) {
-  PlanarModel model;
-  model.geometry.theta_rad = deg_to_rad(options.theta_deg);
-  model.geometry.pivot_separation_m = options.pivot_separation_m;
-  model.geometry.puck_radius_m = options.puck_radius_m;
-  model.geometry.edge_length_m = options.arm_length_m;
-  model.restitution = options.restitution;
-  model.g_mps2 = options.gravity();
-  model.validate();
-  return model;
-}
-
 // The impact state in the scaled coordinates of (6.63), with the phase taken
 // relative to the map orbit's impact phase on that edge.
 Eigen::Vector4d scaled(const WedgeMapState& state, const SinusoidalOrbit& orbit, double g) {
@@ -52,7 +40,7 @@ double mean_of_last_quarter(const std::vector<double>& values) {
 
 IterateOutcome iterate_planar(const IterateRequest& request) {
   const ModelOptions& options = request.model;
-  const PlanarModel model = planar_model(options);
+  const PlanarModel model = options.planar_model();
   const WedgeModel wedge = wedge_model_of(model);
   const SinusoidalOrbit orbit = sinusoidal_orbit(wedge, Actuation::kRotational, options.label(),
                                                  options.amplitude(), options.omega_radps, options.rho);

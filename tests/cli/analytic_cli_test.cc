@@ -43,6 +43,76 @@ TEST(WiperCli, FixedPointAsJsonAtChapter7sOperatingPoint) {
   EXPECT_EQ(report["eigenvalues"].size(), 4u);
 }
 
+// Fig. 6.8's orbit one sample of the rho grid from the arccos domain's edge
+// (cos(phi_right) = 0.99987): it exists, and is stable.
+TEST(WiperCli, FixedPointAtTheEdgeOfExistence) {
+  const CommandResult result = run_wiper(
+      "analytic fixed-point --n 2 --m 1 --theta-deg 42.5 --e 0.5 --amplitude-deg 7.35 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json report = json::parse(result.out);
+  EXPECT_EQ(report["verdict"], "stable");
+  for (const json& q : report["quantities"]) {
+    if (q["name"] == "rho") {
+      EXPECT_NEAR(q["value"].get<double>(), 1.19458, 1e-5);
+    }
+    if (q["name"] == "existence limit of (6.52)") {
+      EXPECT_NEAR(q["value"].get<double>(), 7.3287, 1e-4);
+    }
+  }
+}
+
+// The exact planar model's own fixed point: with a point puck on one pivot it
+// is B~'s, with B~'s eigenvalues replaced by the exact model's.
+TEST(WiperCli, PlanarFixedPointAsJson) {
+  const CommandResult result = run_wiper(
+      "analytic fixed-point --model planar --theta-deg 40 --e 0.7 --amplitude-deg 9 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const json report = json::parse(result.out);
+  EXPECT_EQ(report["parameters"]["model"], "planar");
+  EXPECT_EQ(report["verdict"], "stable");
+  EXPECT_EQ(report["eigenvalues"].size(), 4u);
+  double exact_r = NAN, map_r = NAN;
+  for (const json& q : report["quantities"]) {
+    if (q["name"] == "R at right impact, exact") exact_r = q["value"].get<double>();
+    if (q["name"] == "R at right impact, B~") map_r = q["value"].get<double>();
+  }
+  EXPECT_NEAR(exact_r, map_r, 1e-9 * map_r);
+  EXPECT_NEAR(report["spectral_radius"].get<double>(), 0.8394, 1e-3);  // B~: 0.9214
+}
+
+// The exact planar model's eigenvalues against the physics plant's Floquet
+// estimate (`wiper compare`, ideal mode: arms of infinite mass on their
+// commands) on docs/compare.md's orbit. At the scenario's 1 ms tick they agree
+// to 3e-4: the physics arms hold each tick's quadratic, so their acceleration,
+// the orbit's stabilising term, is stepped by up to A omega^3 tick (0.6% of
+// A omega^2). At a 0.1 ms tick the gap falls to 2e-5.
+TEST(WiperCli, PlanarFixedPointMatchesThePhysicsFloquetEstimate) {
+  const auto dir = fresh_directory("planar-compare");
+  const CommandResult physics = run_wiper(
+      "compare " + std::string(WIPER_SOURCE_DIR) +
+      "/scenarios/compare_period_one_ideal.yaml --json --no-figures --set controller.tick_s=0.0001 "
+      "--set stop.impacts=40 --out " + dir.string());
+  ASSERT_EQ(physics.exit_code, 0) << physics.err;
+  const json fit = json::parse(physics.out)["return_map"]["physics"];
+  ASSERT_TRUE(fit["ok"].get<bool>()) << fit.dump();
+  const CommandResult exact = run_wiper(
+      "analytic fixed-point --model planar --theta-deg 40 --e 0.95 --amplitude-deg 3 "
+      "--omega 6.283185307179586 --pivot-separation-m 0.1 --puck-radius-m 0.03 "
+      "--arm-length-m 0.6 --json");
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  const json report = json::parse(exact.out);
+  EXPECT_NEAR(report["spectral_radius"].get<double>(), fit["spectral_radius"].get<double>(), 2e-5);
+  ASSERT_EQ(report["eigenvalues"].size(), 4u);
+  for (const json& ours : report["eigenvalues"]) {
+    double nearest = INFINITY;
+    for (const json& theirs : fit["eigenvalues"])
+      nearest = std::min(nearest, std::hypot(ours["re"].get<double>() - theirs["re"].get<double>(),
+                                             ours["im"].get<double>() - theirs["im"].get<double>()));
+    EXPECT_LT(nearest, 5e-5) << ours.dump();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 struct Refusal {
   const char* name;
   const char* arguments;
@@ -78,6 +148,11 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"PeriodTwoWithoutPhaseSolution", "analytic fixed-point --n 2 --m 1 --theta-deg 43 --e 0.5 --amplitude-deg 3",
                 {"amplitude_deg = 3 deg", "(6.52)", nullptr}},
         Refusal{"MAboveN", "analytic fixed-point --n 1 --m 2 --amplitude-deg 9", {"n = 1", nullptr, nullptr}},
+        Refusal{"PlanarBelowMinimum", "analytic fixed-point --model planar --amplitude-deg 3",
+                {"amplitude_deg = 3 deg", ">= 5.40", nullptr}},
+        Refusal{"PlanarNewtonFindsNoOrbit",
+                "analytic fixed-point --model planar --amplitude-deg 9 --arm-length-m 0.5",
+                {"amplitude_deg = 9 deg", "Newton", "over the end"}},
         Refusal{"MissingAmplitude", "analytic fixed-point", {"amplitude_deg", "missing", nullptr}},
         Refusal{"BallGivenDegrees", "analytic fixed-point --model ball --amplitude-deg 9",
                 {"amplitude_deg", "--amplitude-m", nullptr}},

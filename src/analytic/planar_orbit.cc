@@ -1,0 +1,209 @@
+#include "analytic/planar_orbit.h"
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "analytic/planar_projection.h"
+#include "core/parameter_error.h"
+#include "core/units.h"
+
+namespace wiper::analytic {
+
+namespace {
+
+double return_shift_s(const SinusoidalOrbit& orbit, int steps) {
+  const OrbitKinematics& kin = orbit.kinematics;
+  return steps == 1 ? kin.flight_right_s : kin.flight_right_s + kin.flight_left_s;
+}
+
+int steps_for(const SinusoidalOrbit& orbit) {
+  const OrbitKinematics& kin = orbit.kinematics;
+  return kin.label.is_period_one() && std::abs(kin.rho - 1.0) < 1e-12 ? 1 : 2;
+}
+
+std::string degrees(double radians) { return format_number(rad_to_deg(radians)) + " deg"; }
+
+}  // namespace
+
+PlanarReturnMap::PlanarReturnMap(const PlanarModel& model, const SinusoidalOrbit& map_orbit,
+                                 const PlanarSearch& search)
+    : model_(model),
+      map_(wedge_model_of(model), map_orbit, steps_for(map_orbit)),
+      search_(search),
+      shift_s_(return_shift_s(map_orbit, steps_for(map_orbit))) {
+  model_.validate();
+}
+
+double PlanarReturnMap::scale() const {
+  return map_.fixed_point().head<3>().cwiseAbs().maxCoeff();
+}
+
+PlanarReturnMap::Result PlanarReturnMap::apply(const Eigen::Vector4d& x) const {
+  PlanarState state;
+  try {
+    state = to_planar_state(model_.geometry, map_.motions(), map_.to_state(x));
+  } catch (const ParameterError& error) {
+    return {false, x, error.what()};
+  }
+  Edge edge = Edge::kRight;
+  for (int i = 0; i < steps(); ++i) {
+    const PlanarEvent event = next_impact(model_, map_.motions(), state, search_);
+    if (event.status != PlanarStatus::kImpact)
+      return {false, x, std::string(to_string(event.status)) + ": " + event.reason};
+    if (event.edge == edge)
+      return {false, x, std::string("hit the ") + to_string(edge) + " arm twice in a row"};
+    edge = event.edge;
+    state = event.state;
+  }
+  // Back on the right arm (after one step, by the mirror symmetry of the arms'
+  // motions) and at the reference instant.
+  WedgeMapState projected = to_map_state(model_.geometry, state, edge);
+  projected.t_s -= shift_s_;
+  projected.edge = Edge::kRight;
+  return {true, map_.from_state(projected), {}};
+}
+
+Eigen::Matrix4d PlanarReturnMap::jacobian(const Eigen::Vector4d& x, double relative_step) const {
+  const VectorMap f = [this](const Eigen::VectorXd& y) -> Eigen::VectorXd {
+    const Result result = apply(Eigen::Vector4d(y));
+    if (!result.ok) return Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
+    return result.x;
+  };
+  return finite_difference_jacobian(f, x, Eigen::Vector4d::Constant(scale()), relative_step);
+}
+
+std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
+                                              const Eigen::Vector4d& start,
+                                              const PlanarNewtonSettings& settings,
+                                              std::string* failure) {
+  const auto fail = [&](const std::string& why) -> std::optional<PlanarFixedPoint> {
+    if (failure) *failure = why;
+    return std::nullopt;
+  };
+  const double scale = map.scale();
+  Eigen::Vector4d x = start;
+  PlanarReturnMap::Result image = map.apply(x);
+  if (!image.ok) return fail("the puck is lost from the start: " + image.reason);
+  double residual = (image.x - x).norm() / scale;
+  for (int iteration = 0;; ++iteration) {
+    const Eigen::Matrix4d jacobian = map.jacobian(x, settings.jacobian_step);
+    if (residual <= settings.residual_tolerance) {
+      if (!jacobian.allFinite()) return fail("a perturbed return is lost at the fixed point");
+      PlanarFixedPoint fixed;
+      fixed.x = x;
+      fixed.map_x = map.map_fixed_point();
+      fixed.jacobian = jacobian;
+      fixed.spectrum = analyse_spectrum(jacobian);
+      fixed.iterations = iteration;
+      fixed.residual = residual;
+      fixed.steps = map.steps();
+      return fixed;
+    }
+    if (iteration == settings.max_iterations) {
+      std::ostringstream out;
+      out << "no convergence in " << settings.max_iterations << " Newton steps (residual "
+          << residual << ")";
+      return fail(out.str());
+    }
+    if (!jacobian.allFinite()) return fail("a perturbed return is lost during Newton's method");
+    const Eigen::Matrix4d system = jacobian - Eigen::Matrix4d::Identity();
+    const Eigen::Vector4d step = system.fullPivLu().solve(x - image.x);
+    if (!step.allFinite()) return fail("singular Newton system (an eigenvalue 1)");
+    // Backtracking: accept the first fraction of the step that lowers the residual.
+    bool accepted = false;
+    for (double fraction = 1.0; fraction > 1.0 / 64.0; fraction *= 0.5) {
+      const Eigen::Vector4d trial = x + fraction * step;
+      const PlanarReturnMap::Result trial_image = map.apply(trial);
+      if (!trial_image.ok) continue;
+      const double trial_residual = (trial_image.x - trial).norm() / scale;
+      if (trial_residual < residual) {
+        x = trial;
+        image = trial_image;
+        residual = trial_residual;
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      std::ostringstream out;
+      out << "Newton stalled at residual " << residual << " after " << iteration << " steps";
+      return fail(out.str());
+    }
+  }
+}
+
+PlanarFixedPoint planar_fixed_point(const PlanarModel& model, OrbitLabel label,
+                                    double amplitude_rad, double omega_radps,
+                                    std::optional<double> rho,
+                                    const PlanarNewtonSettings& settings) {
+  const WedgeModel wedge = wedge_model_of(model);
+  const auto solve_at = [&](double amplitude, const std::optional<Eigen::Vector4d>& offset,
+                            std::string* why) -> std::optional<PlanarFixedPoint> {
+    SinusoidalOrbit orbit;
+    try {
+      orbit = sinusoidal_orbit(wedge, Actuation::kRotational, label, amplitude, omega_radps, rho);
+    } catch (const ParameterError& error) {
+      *why = std::string("no B~ orbit to start from: ") + error.what();
+      return std::nullopt;
+    }
+    const PlanarReturnMap map(model, orbit);
+    const Eigen::Vector4d start = map.map_fixed_point() + offset.value_or(Eigen::Vector4d::Zero());
+    return planar_newton(map, start, settings, why);
+  };
+  // B~'s orbit must exist at the request: its arms' motions are the actuation.
+  sinusoidal_orbit(wedge, Actuation::kRotational, label, amplitude_rad, omega_radps, rho);
+  std::string direct_failure;
+  if (auto direct = solve_at(amplitude_rad, std::nullopt, &direct_failure)) return *direct;
+
+  // Continuation: find a smaller amplitude where the direct solve works, then
+  // walk up to the request, each start offset from B~ as the last solution was.
+  double lower = 0.0;
+  if (label.is_period_one() || rho) {
+    lower = minimum_amplitude(wedge, Actuation::kRotational, label, omega_radps, rho.value_or(1.0));
+  } else if (const auto limit =
+                 phase_relation_existence_limit(wedge, Actuation::kRotational, label, omega_radps)) {
+    lower = limit->amplitude;
+  }
+  constexpr int kSeeds = 8;
+  std::optional<PlanarFixedPoint> last;
+  double reached = 0.0;
+  std::string why;
+  for (int j = kSeeds - 1; j >= 1 && !last; --j) {
+    reached = lower + (amplitude_rad - lower) * j / kSeeds;
+    last = solve_at(reached, std::nullopt, &why);
+  }
+  std::string continuation_failure = "no seed amplitude between " + degrees(lower) + " and " +
+                                     degrees(amplitude_rad) + " converged either";
+  if (last) {
+    std::vector<double> path{reached};
+    double step = (amplitude_rad - reached) / 4.0;
+    const double smallest_step = 1e-4 * (amplitude_rad - lower);
+    while (last && reached < amplitude_rad) {
+      const double next = std::min(reached + step, amplitude_rad);
+      auto solved = solve_at(next, last->x - last->map_x, &why);
+      if (solved) {
+        reached = next;
+        last = solved;
+        path.push_back(next);
+        step *= 1.5;
+        continue;
+      }
+      step *= 0.5;
+      if (step < smallest_step) break;
+    }
+    if (reached >= amplitude_rad) {
+      last->continuation = path;
+      return *last;
+    }
+    continuation_failure = "continuation from " + degrees(path.front()) + " stopped at " +
+                           degrees(reached) + " (" + why + ")";
+  }
+  throw ParameterError("amplitude_deg", degrees(amplitude_rad),
+                       "an amplitude at which the exact planar model has a periodic orbit",
+                       "Newton on the exact return map did not converge from B~'s fixed point (" +
+                           direct_failure + "); " + continuation_failure);
+}
+
+}  // namespace wiper::analytic
