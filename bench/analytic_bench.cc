@@ -10,7 +10,10 @@
 #include "analytic/ball_orbits.h"
 #include "analytic/motion.h"
 #include "analytic/planar_dynamics.h"
+#include "analytic/planar_orbit.h"
 #include "analytic/planar_projection.h"
+#include "analytic/planar_region.h"
+#include "analytic/stability_region.h"
 #include "analytic/return_map.h"
 #include "analytic/wedge_map.h"
 #include "analytic/wedge_orbits.h"
@@ -110,6 +113,59 @@ void BM_PlanarExact(benchmark::State& bench) {
   bench.SetItemsProcessed(bench.iterations());
 }
 BENCHMARK(BM_PlanarExact)->Args({0, 0})->Args({10, 30});
+
+// Fixed points and regions of the exact planar model (planar_orbit.h,
+// planar_region.h) beside their B~ counterparts, each a baseline for the other
+// in the same run: one fixed point with its eigenvalues, one theta column of a
+// region, at the machine's geometry (pivots 10 cm apart, 3 cm puck).
+PlanarModel machine_model(double theta_deg, double e) {
+  PlanarModel model;
+  model.geometry.theta_rad = deg_to_rad(theta_deg);
+  model.geometry.pivot_separation_m = 0.10;
+  model.geometry.puck_radius_m = 0.03;
+  model.geometry.edge_length_m = 1.2;
+  model.restitution = e;
+  model.g_mps2 = table_gravity(deg_to_rad(15.0));
+  return model;
+}
+
+void BM_MapFixedPointSpectrum(benchmark::State& bench) {
+  const WedgeModel wedge = wedge_model_of(machine_model(40.0, 0.7));
+  for (auto _ : bench) {
+    const SinusoidalOrbit orbit =
+        sinusoidal_orbit(wedge, Actuation::kRotational, {1, 1}, deg_to_rad(9.0), kOmega);
+    benchmark::DoNotOptimize(orbit_spectrum(wedge, orbit));
+  }
+}
+BENCHMARK(BM_MapFixedPointSpectrum)->Unit(benchmark::kMicrosecond);
+
+void BM_PlanarFixedPointSpectrum(benchmark::State& bench) {
+  const PlanarModel model = machine_model(40.0, 0.7);
+  for (auto _ : bench)
+    benchmark::DoNotOptimize(planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega));
+}
+BENCHMARK(BM_PlanarFixedPointSpectrum)->Unit(benchmark::kMillisecond);
+
+// One theta of Fig. 6.5(a) at e = 0.7 (the exact figure has 33 thetas x 3 e
+// values at its default resolution: multiply by 99 for the whole figure).
+void BM_MapRegionColumn(benchmark::State& bench) {
+  const WedgeModel wedge = wedge_model_of(machine_model(40.0, 0.7));
+  ScanSettings settings;
+  settings.max_amplitude = deg_to_rad(60.0);
+  for (auto _ : bench)
+    benchmark::DoNotOptimize(stable_amplitudes(wedge, Actuation::kRotational, {1, 1}, settings));
+}
+BENCHMARK(BM_MapRegionColumn)->Unit(benchmark::kMillisecond);
+
+void BM_PlanarRegionColumn(benchmark::State& bench) {
+  const PlanarModel model = machine_model(40.0, 0.7);
+  PlanarScanSettings settings;
+  settings.max_amplitude = deg_to_rad(60.0);
+  settings.samples = 40;
+  for (auto _ : bench)
+    benchmark::DoNotOptimize(planar_stable_amplitudes(model, {1, 1}, settings, kOmega));
+}
+BENCHMARK(BM_PlanarRegionColumn)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wiper::analytic

@@ -33,6 +33,8 @@ reproduce() {
     6.5)  # the period-one stability regions, and the sinusoid on the physics plant.
       "$wiper" analytic region 6.5a --out "$dir/analytic-6.5a"
       "$wiper" analytic region 6.5b --out "$dir/analytic-6.5b"
+      "$wiper" analytic region 6.5a --model planar --out "$dir/exact-6.5a-point"
+      "$wiper" analytic region 6.5a --model planar --puck-radius-m 0.03 --pivot-separation-m 0.1 --out "$dir/exact-6.5a-machine"
       run "$scenarios/wiper_period_one_physics.yaml" --out "$dir/physics-period-one"
       if [ -f "$root/sweeps/fig_6_5_physics.yaml" ]; then
         "$wiper" sweep "$root/sweeps/fig_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
@@ -44,6 +46,9 @@ reproduce() {
       "$wiper" sweep "$root/sweeps/fig_6_6_map_period_two.yaml" --out "$dir/map-sweep-2-1" --jobs "$(nproc)" ;;
     6.8)  # the (2, 1) period-two: its region swept, then the lab's point, on the map and on the physics.
       "$wiper" analytic region 6.8 --out "$dir/analytic"
+      # The exact planar model's region over B~'s: a point puck on one pivot, then the machine's geometry.
+      "$wiper" analytic region 6.8 --model planar --out "$dir/exact-point"
+      "$wiper" analytic region 6.8 --model planar --puck-radius-m 0.03 --pivot-separation-m 0.1 --out "$dir/exact-machine"
       for sweep in fig_6_8_map fig_6_8_physics fig_6_8_physics_lever fig_6_8_spin_frictionless fig_6_8_spin_friction; do
         "$wiper" sweep "$root/sweeps/$sweep.yaml" --out "$dir/$sweep" --jobs "$(nproc)"
       done

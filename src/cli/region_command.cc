@@ -43,6 +43,24 @@ void register_region(CLI::App& analytic, std::function<int()>& action) {
   command->add_option("--n", request->ball_n, "the ball's period-n orbit (figure ball)")
       ->capture_default_str();
   command->add_flag("--no-plot", request->skip_plot, "write the CSV only");
+  const std::map<std::string, bool> models{{"rotational", false}, {"planar", true}};
+  command
+      ->add_option("--model", request->exact,
+                   "rotational (map B~, default) or planar (the exact model (5.1)-(5.2), drawn "
+                   "over B~; figures 6.5a, 6.5b, 6.8)")
+      ->transform(CLI::CheckedTransformer(models, CLI::ignore_case));
+  command->add_option("--puck-radius-m", request->puck_radius_m, "planar: puck radius [m]")
+      ->capture_default_str();
+  command->add_option("--pivot-separation-m", request->pivot_separation_m,
+                      "planar: distance between the arms' pivots [m]")
+      ->capture_default_str();
+  command->add_option("--arm-length-m", request->arm_length_m, "planar: arm length [m]")
+      ->capture_default_str();
+  command->add_option("--omega", request->omega_radps,
+                      "planar: frequency [rad/s] (default 1.1 pi for 6.5, 6.4 for 6.8)");
+  command->add_option("--exact-samples", request->exact_samples,
+                      "planar: amplitude samples per theta before refinement (6.5)")
+      ->capture_default_str();
   command->add_flag("--json", *json, "print machine-readable JSON instead of tables");
   command->callback([&action, request, json] {
     action = [request, json] {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "analytic/stability_figures.h"
+#include "analytic/wedge_orbits.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 #include "report/atomic_file.h"
@@ -74,6 +75,13 @@ Json compute_region(const RegionRequest& request) {
       request.out_dir.empty() ? std::filesystem::path("out") / ("region-" + std::string(figure_name(request.figure)))
                               : request.out_dir;
   report::ensure_directory(dir);
+  if (request.exact) {
+    if (request.figure == RegionFigure::kFig65a || request.figure == RegionFigure::kFig65b)
+      return exact_theta_region(request, dir);
+    if (request.figure == RegionFigure::kFig68) return exact_period_two_region(request, dir);
+    throw ParameterError("model", "planar", "rotational for figures 6.6 and ball",
+                         "the exact planar model's regions exist for 6.5a, 6.5b and 6.8");
+  }
   switch (request.figure) {
     case RegionFigure::kFig65a:
     case RegionFigure::kFig65b: return wedge_theta_region(request, dir);
@@ -222,6 +230,21 @@ Json period_two_region(const RegionRequest& request, const std::filesystem::path
   }
   const std::string stem = figure_name(request.figure);
   write_csv(dir / (stem + ".csv"), table, report);
+  // The existence limit of each column, on the arccos domain's edge (not sampled).
+  report::CsvTable limits({"e", "theta_deg", "existence_limit_deg", "rho_at_limit"});
+  for (double e : es) {
+    for (double theta_deg : thetas.values_deg()) {
+      analytic::WedgeModel model;
+      model.theta_rad = deg_to_rad(theta_deg);
+      model.restitution = e;
+      model.g_mps2 = gravity(request);
+      const auto limit = analytic::phase_relation_existence_limit(
+          model, analytic::Actuation::kRotational, label, 1.1 * kPi);
+      limits.add_row().add(e).add(theta_deg).add(limit ? rad_to_deg(limit->amplitude) : NAN)
+          .add(limit ? limit->rho : NAN);
+    }
+  }
+  write_csv(dir / (stem + "_existence.csv"), limits, report);
 
   report::GnuplotFigure figure;
   figure.title = "Stable (2,1) period-two orbits, rotational actuation (B~^2), rho from (6.52)";
@@ -235,6 +258,9 @@ Json period_two_region(const RegionRequest& request, const std::filesystem::path
     const std::string file = "'" + stem + ".csv' skip 1";
     plot += std::string(i ? ", " : "") + file + " using 2:((" + e_filter(1, es[i]) + "&&$7==1)?$3:1/0) with points pt 7 ps 0.5 lc " + (i == 0 ? std::string("rgb 'black'") : std::string("rgb '#999999'")) +
             " title 'stable, e = " + format_number(es[i]) + "'";
+    plot += ", '" + stem + "_existence.csv' skip 1 using 2:(" + e_filter(1, es[i]) +
+            "?$3:1/0) with lines dt 3 lc " + (i == 0 ? std::string("rgb 'black'") : std::string("rgb '#999999'")) +
+            " title 'orbit exists above, e = " + format_number(es[i]) + "'";
   }
   figure.plot_command = plot;
   draw(request, figure, dir, stem, report);

@@ -22,6 +22,17 @@ struct RegionRequest {
   double incline_deg = 15.0;
   int ball_n = 1;
   bool skip_plot = false;
+  // --model planar: the exact planar model's region drawn over B~'s (6.5a,
+  // 6.5b, 6.8), at this geometry and frequency (the exact model, unlike B~,
+  // depends on omega once the puck or the pivots have a size).
+  bool exact = false;
+  double puck_radius_m = 0.0;
+  double pivot_separation_m = 0.0;
+  // Long enough for every orbit of the figures (the thesis's arms have no end):
+  // the region is then the geometry's, not the arms' length.
+  double arm_length_m = 100.0;
+  std::optional<double> omega_radps;  // default: 1.1 pi (6.5), 6.4 rad/s (6.8, the lab's)
+  int exact_samples = 40;             // amplitude samples of the exact scan (6.5)
 };
 
 // Computes, writes and draws; returns the report (summary figures and files).
@@ -32,5 +43,8 @@ Json wedge_theta_region(const RegionRequest& request, const std::filesystem::pat
 Json square_wedge_region(const RegionRequest& request, const std::filesystem::path& dir);
 Json period_two_region(const RegionRequest& request, const std::filesystem::path& dir);
 Json ball_region(const RegionRequest& request, const std::filesystem::path& dir);
+// The exact planar model over B~ (region_figures_exact.cc).
+Json exact_theta_region(const RegionRequest& request, const std::filesystem::path& dir);
+Json exact_period_two_region(const RegionRequest& request, const std::filesystem::path& dir);
 
 }  // namespace wiper::cli
