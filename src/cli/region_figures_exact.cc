@@ -206,8 +206,7 @@ Json exact_period_two_region(const RegionRequest& request, const std::filesystem
   }
 
   report::GnuplotFigure figure;
-  figure.title = "Stable (2,1) orbits: exact planar model (rings; " + geometry_text(request) +
-                 ") over B~^2 (dots)";
+  figure.title = "Stable (2,1): exact model (rings; " + geometry_text(request) + "), B~^2 (dots)";
   figure.x_label = "impact angle theta [deg]";
   figure.y_label = "amplitude A [deg]";
   figure.settings = {"set xrange [37.5:50.5]", "set yrange [2:20]",
