@@ -31,6 +31,7 @@ add_subdirectory(src/scenario)
 add_subdirectory(src/physics_variants)
 add_subdirectory(src/runner)
 add_subdirectory(src/analysis)
+add_subdirectory(src/html_report)
 add_subdirectory(render)
 add_subdirectory(src/cli)
 

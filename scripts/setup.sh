@@ -5,6 +5,7 @@
 #   scripts/setup.sh            install + configure + build (Release)
 #   WIPER_BUILD_TYPE=Debug scripts/setup.sh
 #   WIPER_SKIP_BUILD=1 scripts/setup.sh   install only
+#   WIPER_TEST_SETUP=1 scripts/setup.sh   also the test-only packages (scripts/test.sh sets it)
 #   WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 scripts/setup.sh
 #                               also these (scripts/fuzz.sh and sanitize.sh ask for clang)
 set -euo pipefail
@@ -17,6 +18,10 @@ packages=(
   gnuplot-nox parallel
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
+# Needed by the tests only, not by the main job: the report's browser test
+# (tests/html_report/report_browser_test.cc) drives headless Chromium.
+test_packages=(chromium)
+if [ "${WIPER_TEST_SETUP:-0}" = 1 ]; then packages+=("${test_packages[@]}"); fi
 # shellcheck disable=SC2206  # a space-separated list, split on purpose
 packages+=(${WIPER_EXTRA_PACKAGES:-})
 

@@ -4,5 +4,5 @@
 # them with `ctest --test-dir build -L long`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+WIPER_TEST_SETUP=1 scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$(nproc 2>/dev/null || echo 2)" -LE long

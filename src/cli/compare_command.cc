@@ -7,6 +7,7 @@
 #include "analysis/compare/compare.h"
 #include "analysis/compare/compare_report.h"
 #include "cli/exit_codes.h"
+#include "cli/report_command.h"
 #include "core/parameter_error.h"
 #include "report/atomic_file.h"
 #include "scenario/loader.h"
@@ -23,6 +24,7 @@ struct CompareRequest {
   bool json = false;
   bool no_jacobian = false;
   bool no_figures = false;
+  bool no_report = false;
   double perturbation = 1e-4;
 };
 
@@ -45,10 +47,11 @@ int run_compare_command(const CompareRequest& request) {
   compare_options.fit.relative_step = request.perturbation;
   const compare::CompareResult result = compare::run_compare(setup, compare_options);
   compare::write_compare_directory(result, dir, !request.no_figures);
+  const std::string report_line = request.no_report ? std::string() : write_directory_report(dir);
   if (request.json) {
     std::cout << compare::compare_json(result).dump(2) << "\n";
   } else {
-    std::cout << compare::compare_table(result) << "wrote " << dir.string() << "\n";
+    std::cout << compare::compare_table(result) << "wrote " << dir.string() << "\n" << report_line;
   }
   if (result.loop.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
   return kExitOk;  // a lost puck still compares the impacts it made
@@ -70,6 +73,7 @@ void register_compare_command(CLI::App& parent, std::function<int()>& action) {
                       "relative size of the Jacobian's perturbations (default 1e-4)");
   command->add_flag("--no-jacobian", request->no_jacobian, "skip the return map's Jacobian");
   command->add_flag("--no-figures", request->no_figures, "write the data files only");
+  command->add_flag("--no-report", request->no_report, "do not write DIR/report.html (docs/report.md)");
   command->add_flag("--json", request->json, "print compare.json instead of the table");
   command->callback([&action, request] { action = [request] { return run_compare_command(*request); }; });
 }

@@ -10,6 +10,7 @@
 #include "cli/compare_command.h"
 #include "cli/control_command.h"
 #include "cli/render_command.h"
+#include "cli/report_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "cli/validate_command.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   register_render_command(app, action);
   register_sweep_command(app, action);
   register_compare_command(app, action);
+  register_report_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@
 
 #include "cli/analysis_report.h"
 #include "cli/exit_codes.h"
+#include "cli/report_command.h"
 #include "core/parameter_error.h"
 #include "render/render_run.h"
 #include "report/atomic_file.h"
@@ -26,6 +27,7 @@ struct RunRequest {
   std::vector<std::string> overrides;
   std::filesystem::path video;  // --video FILE
   bool json = false;
+  bool no_report = false;
 };
 
 bool writes(const scenario::Scenario& s, scenario::OutputItem item) {
@@ -52,19 +54,25 @@ int run_scenario(const RunRequest& request) {
   const runner::ScenarioRun run = runner::run_scenario(s, run_options);
   bar.finish();
   runner::write_run_directory(run, dir);
+  const std::filesystem::path video_file = !video ? std::filesystem::path()
+                                           : !request.video.empty() ? request.video
+                                                                    : dir / "video.mp4";
   if (video) {
     render::RenderOptions render_options;
-    render_options.video = !request.video.empty() ? request.video : dir / "video.mp4";
+    render_options.video = video_file;
     render_options.progress = report::ProgressBar::stderr_is_terminal();
     render::render_run_directory(dir, render_options);
   }
+  // The page reads the files just written, the video included.
+  const std::string report_line =
+      request.no_report ? std::string() : write_directory_report(dir, video_file);
   const Json summary = runner::summary_json(run);
   std::string line = "run ";
   line.append(s.name).append(": ").append(run.verdict);
   if (!run.result.reason.empty()) line.append(" (").append(run.result.reason).append(")");
   line.append(", ").append(std::to_string(run.result.true_impacts.size())).append(" impacts; wrote ")
       .append(dir.string()).append("\n");
-  std::cout << (request.json ? summary.dump(2) + "\n" : line);
+  std::cout << (request.json ? summary.dump(2) + "\n" : line + report_line);
   if (run.result.outcome == run::RunOutcome::kLost) return kExitPuckLost;
   if (run.result.outcome == run::RunOutcome::kControllerFault) return kExitFailure;
   return kExitOk;
@@ -83,6 +91,7 @@ void register_run_command(CLI::App& parent, std::function<int()>& action) {
   command->add_option("--video", request->video,
                       "also render the run to this H.264 MP4 (docs/rendering.md; output.write: [video] writes DIR/video.mp4)");
   command->add_flag("--json", request->json, "print the summary as JSON");
+  command->add_flag("--no-report", request->no_report, "do not write DIR/report.html (docs/report.md)");
   command->callback([&action, request] { action = [request] { return run_scenario(*request); }; });
 }
 

@@ -13,6 +13,7 @@
 #include "analysis/sweep/sweep_run.h"
 #include "analysis/sweep/sweep_spec.h"
 #include "cli/exit_codes.h"
+#include "cli/report_command.h"
 #include "core/parameter_error.h"
 #include "report/progress_bar.h"
 #include "report/text_table.h"
@@ -33,6 +34,7 @@ struct SweepRequest {
   std::vector<fs::path> from;  // merge: further cell directories
   int show_cell = -1;
   bool skip_plot = false;
+  bool no_report = false;
   bool json = false;
 };
 
@@ -64,7 +66,8 @@ int merge(const SweepRequest& request) {
   const auto plan = sweep::plan_cells(spec);
   const fs::path dir = output_directory(request, spec);
   const sweep::MergeReport merged = sweep::merge_sweep(spec, plan, request.from, dir, !request.skip_plot);
-  std::cout << (request.json ? merged.summary.dump(2) + "\n" : merge_text(merged, dir));
+  const std::string report_line = request.no_report ? std::string() : write_directory_report(dir);
+  std::cout << (request.json ? merged.summary.dump(2) + "\n" : merge_text(merged, dir) + report_line);
   return merged.missing.empty() ? kExitOk : kExitFailure;
 }
 
@@ -111,6 +114,7 @@ int sweep_run(const SweepRequest& request) {
     const sweep::MergeReport merged = sweep::merge_sweep(spec, plan, {}, options.out_dir, !request.skip_plot);
     report["merge"] = merged.summary;
     text.append(merge_text(merged, options.out_dir));
+    if (!request.no_report) text.append(write_directory_report(options.out_dir));
     if (!merged.missing.empty()) code = kExitFailure;
   } else {
     text.append("merge the shards with: wiper sweep merge ").append(request.sweep_file.string());
@@ -134,6 +138,7 @@ void register_sweep_command(CLI::App& parent, std::function<int()>& action) {
   command->add_option("--cell", request->show_cell, "print cell I's resolved scenario instead of running")
       ->check(CLI::NonNegativeNumber);
   command->add_flag("--no-plot", request->skip_plot, "write the CSV and JSON only");
+  command->add_flag("--no-report", request->no_report, "do not write DIR/report.html (docs/report.md)");
   command->add_flag("--json", request->json, "print machine-readable JSON");
 
   auto merge_request = std::make_shared<SweepRequest>();
@@ -143,6 +148,7 @@ void register_sweep_command(CLI::App& parent, std::function<int()>& action) {
   merge_command->add_option("--from", merge_request->from, "further directories holding cells/ (shards run elsewhere)")
       ->check(CLI::ExistingDirectory);
   merge_command->add_flag("--no-plot", merge_request->skip_plot, "write the CSV and JSON only");
+  merge_command->add_flag("--no-report", merge_request->no_report, "do not write DIR/report.html (docs/report.md)");
   merge_command->add_flag("--json", merge_request->json, "print machine-readable JSON");
   merge_command->callback([&action, merge_request] { action = [merge_request] { return merge(*merge_request); }; });
 

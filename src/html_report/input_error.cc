@@ -1,0 +1,23 @@
+#include "html_report/input_error.h"
+
+#include <utility>
+
+namespace wiper::html_report {
+
+namespace {
+std::string message_for(const std::string& file, int line, const std::string& problem, const std::string& expected) {
+  std::string message = file;
+  if (line > 0) message.append(":").append(std::to_string(line));
+  message.append(": ").append(problem);
+  if (!expected.empty()) message.append("; expected ").append(expected);
+  return message;
+}
+}  // namespace
+
+ReportInputError::ReportInputError(std::string file, int line, std::string problem, std::string expected)
+    : ParameterError(file, problem, expected),
+      file_(std::move(file)),
+      line_(line),
+      message_(message_for(file_, line_, problem, expected)) {}
+
+}  // namespace wiper::html_report
