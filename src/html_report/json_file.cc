@@ -65,7 +65,10 @@ int JsonFile::line_of_key(std::string_view key_path) const {
   // The deepest key of the path that is written in the file.
   std::string_view path = key_path;
   for (;;) {
-    const size_t at = content_.find("\"" + last_key(path) + "\"");
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "\"" + key.
+    std::string quoted(1, '"');
+    quoted.append(last_key(path)).push_back('"');
+    const size_t at = content_.find(quoted);
     if (at != std::string::npos) return line_at(content_, at);
     const size_t dot = path.rfind('.');
     if (dot == std::string_view::npos) return 1;

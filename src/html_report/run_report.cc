@@ -52,7 +52,7 @@ std::string steady_state_html(const JsonFile& summary) {
   std::vector<FigureRow> rows;
   add_figure(rows, summary, "flight, both arms [s]", "flight_mean_s", "flight_std_s", "predicted_flight_s");
   for (int arm = 0; arm < 2; ++arm) {
-    const std::string i = "." + std::to_string(arm), name = kArmNames[arm];
+    const std::string i = std::string(".").append(std::to_string(arm)), name = kArmNames[arm];
     add_figure(rows, summary, "flight after the " + name + " [s]", "flight_after_mean_s" + i, "flight_after_std_s" + i,
                "predicted_flight_after_s" + i);
     add_figure(rows, summary, "impact position, " + name + " [m]", "position_mean_m" + i, "position_std_m" + i,
@@ -67,7 +67,7 @@ std::string steady_state_html(const JsonFile& summary) {
 }
 
 std::string player_html() {
-  return R"(<div class="player" id="player">
+  return R"html(<div class="player" id="player">
 <canvas id="player-canvas" width="960" height="600"></canvas>
 <div class="player-status" id="player-status"></div>
 <div class="player-controls">
@@ -83,7 +83,7 @@ std::string player_html() {
 <span class="swatch ghost"></span>ghost (the analytic model driven by the same commands)
 <span class="swatch right-arm"></span>right arm (arm 0) <span class="swatch left-arm"></span>left arm (arm 1);
 an arm flashes white when hit. Top view of the table plane, x right, y up the table.</p>
-</div>)";
+</div>)html";
 }
 
 }  // namespace

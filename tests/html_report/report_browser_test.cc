@@ -87,7 +87,7 @@ struct Directories {
     try {
       run = root.path() / "run";
       run_or_throw("run " + source("scenarios/wiper_period_one_physics.yaml") +
-                   " --set stop.duration_s=8 --no-report --out " + run.string());
+                   " --set stop.duration_s=12 --no-report --out " + run.string());
       run_or_throw("render " + run.string() + " --out " + (run / "video.mp4").string() + " --size 320x180 --quiet");
       run_or_throw("report " + run.string());
       compare = root.path() / "compare";
@@ -164,7 +164,11 @@ class ReportInBrowser : public ::testing::Test {
         problems.push_back("console " + p["type"].get<std::string>() + ": " + p["args"].dump());
       if (method == "Log.entryAdded" && p["entry"]["level"] == "error")
         problems.push_back("log: " + p["entry"].value("text", "") + " " + p["entry"].value("url", ""));
-      if (method == "Network.loadingFailed") problems.push_back("failed request: " + p.dump());
+      // A media element cancels its own range requests once it has what it
+      // wants (net::ERR_ABORTED, canceled): not a load that failed. Whether
+      // the video loaded is checked on the element itself.
+      const bool media_cancelled = p.value("canceled", false) && p.value("type", "") == "Media";
+      if (method == "Network.loadingFailed" && !media_cancelled) problems.push_back("failed request: " + p.dump());
       if (method == "Network.requestWillBeSent") {
         const std::string url = p["request"]["url"];
         if (url.rfind("file://", 0) != 0 && url.rfind("data:", 0) != 0 && url.rfind("about:", 0) != 0)
@@ -214,7 +218,10 @@ class ReportInBrowser : public ::testing::Test {
         EXPECT_TRUE(expected->is_null()) << key << ": the page says n/a, the file " << expected->dump();
         EXPECT_EQ(text, "n/a") << key;
       } else {
-        ASSERT_TRUE(expected->is_number()) << key;
+        if (!expected->is_number()) {
+          ADD_FAILURE() << key << ": the page shows a number, the file " << expected->dump();
+          continue;
+        }
         EXPECT_EQ(std::stod(value), expected->get<double>()) << key;
         EXPECT_EQ(text, with_digits(expected->get<double>(), shown_digits(text))) << key << " shown as " << text;
       }
@@ -260,22 +267,25 @@ TEST_F(ReportInBrowser, PlayerStoppedAtImpactTenDrawsThePuckWhereImpactsCsvPutsI
         width: Number(c.dataset.width), scale: Number(c.dataset.scalePxPerM),
         ox: Number(c.dataset.originX), oy: Number(c.dataset.originY)}); })())")
                                       .get<std::string>());
+  // The clip on whole pixels (the canvas may start at a fraction of one).
+  const double clip_x = std::floor(layout["x"].get<double>()), clip_y = std::floor(layout["y"].get<double>());
   const json shot = browser_->call("Page.captureScreenshot",
                                    {{"format", "png"},
                                     {"captureBeyondViewport", true},
                                     {"clip",
-                                     {{"x", layout["x"]}, {"y", layout["y"]}, {"width", layout["w"]},
-                                      {"height", layout["h"]}, {"scale", 1}}}},
+                                     {{"x", clip_x}, {"y", clip_y}, {"width", std::ceil(layout["w"].get<double>()) + 1},
+                                      {"height", std::ceil(layout["h"].get<double>()) + 1}, {"scale", 1}}}},
                                    session, std::chrono::seconds(60));
   const RgbImage image = decode_png(base64_decode(shot["data"].get<std::string>()));
-  // The puck: its red disc and its yellow spin mark (the palette of docs/rendering.md).
+  // The puck: its red disc, its yellow spin mark and the blend of the two
+  // along the mark's edges (the palette of docs/rendering.md): strong red,
+  // little blue. Nothing else drawn is (grey table, green, white-flashed or
+  // purple arms, blue ghost, dark motors).
   double sx = 0, sy = 0, count = 0;
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
       const std::uint8_t* p = image.at(x, y);
-      const bool red = p[0] > 170 && p[1] < 90 && p[2] < 80;
-      const bool yellow = p[0] > 200 && p[1] > 160 && p[2] < 100;
-      if (red || yellow) {
+      if (p[0] > 150 && p[2] < 120 && p[0] - p[2] > 60) {
         sx += x + 0.5;
         sy += y + 0.5;
         ++count;
@@ -304,8 +314,8 @@ TEST_F(ReportInBrowser, PlayerStoppedAtImpactTenDrawsThePuckWhereImpactsCsvPutsI
   }
   ASSERT_TRUE(std::isfinite(x_m) && std::isfinite(y_m)) << "impacts.csv has no state for impact 10";
   const double zoom = layout["w"].get<double>() / layout["width"].get<double>(), scale = layout["scale"];
-  const double expected_x = (layout["ox"].get<double>() + scale * x_m) * zoom;
-  const double expected_y = (layout["oy"].get<double>() - scale * y_m) * zoom;
+  const double expected_x = layout["x"].get<double>() - clip_x + (layout["ox"].get<double>() + scale * x_m) * zoom;
+  const double expected_y = layout["y"].get<double>() - clip_y + (layout["oy"].get<double>() - scale * y_m) * zoom;
   const double error = std::hypot(sx / count - expected_x, sy / count - expected_y);
   EXPECT_LT(error, 2.0) << "puck drawn at (" << sx / count << ", " << sy / count << ") px, impacts.csv puts it at ("
                         << expected_x << ", " << expected_y << ")";
@@ -313,8 +323,9 @@ TEST_F(ReportInBrowser, PlayerStoppedAtImpactTenDrawsThePuckWhereImpactsCsvPutsI
   const double radius_px = read_json(directories_->run / "recording.json")["geometry"]["puck_radius_m"].get<double>() *
                            scale * zoom;
   EXPECT_NEAR(count, M_PI * radius_px * radius_px, 0.15 * M_PI * radius_px * radius_px);
-  std::printf("puck at impact 10: %.2f px from impacts.csv's position (bound 2 px), radius %.1f px\n", error,
-              radius_px);
+  std::printf("puck at impact 10: drawn at (%.2f, %.2f) px, impacts.csv's position (%.2f, %.2f) px: %.2f px apart "
+              "(bound 2 px); radius %.1f px, %.0f puck pixels\n",
+              sx / count, sy / count, expected_x, expected_y, error, radius_px, count);
 }
 
 TEST_F(ReportInBrowser, CompareReportShowsCompareJsonsFiguresSideBySide) {

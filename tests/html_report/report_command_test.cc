@@ -24,15 +24,20 @@ bool has_partial_files(const fs::path& dir) {
   return false;
 }
 
-// A short run of the main job's scenario, made once.
-const fs::path& short_run() {
-  static const fs::path dir = [] {
-    const fs::path d = fresh_directory("report-short-run");
-    const CommandResult r = run_wiper("run " + scenario("wiper_period_one_physics") + " --set stop.duration_s=6 --out " + d.string());
+// A short run of the main job's scenario, made once per process and removed at its end.
+struct ShortRun {
+  fs::path dir = fresh_directory("report-short-run");
+  ShortRun() {
+    const CommandResult r =
+        run_wiper("run " + scenario("wiper_period_one_physics") + " --set stop.duration_s=6 --out " + dir.string());
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    return d;
-  }();
-  return dir;
+  }
+  ~ShortRun() { fs::remove_all(dir); }
+};
+
+const fs::path& short_run() {
+  static const ShortRun run;
+  return run.dir;
 }
 
 fs::path copy_of_short_run(const std::string& name) {
@@ -127,7 +132,7 @@ TEST(WiperReport, MalformedTrajectoryIsRefusedAtItsLine) {
   size_t start = 0;
   for (int line = 1; line < 5; ++line) start = trajectory.find('\n', start) + 1;
   const size_t first_comma = trajectory.find(',', start), second_comma = trajectory.find(',', first_comma + 1);
-  trajectory.insert(second_comma + 1, "x");
+  trajectory.insert(second_comma + 1, 1, 'x');
   write_text(dir / "trajectory.csv", trajectory);
   expect_refused_keeping_the_page(dir, (dir / "trajectory.csv").string() + ":5: column x_m: \"x");
   fs::remove_all(dir);
