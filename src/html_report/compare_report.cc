@@ -76,14 +76,15 @@ std::string steady_state_html(const JsonFile& compare) {
   const std::string s = "steady_state.", p = "steady_state.predicted.";
   std::vector<FigureRow> rows;
   const auto add = [&](const std::string& label, const std::string& mean, const std::string& spread,
-                       const std::string& predicted) {
+                       const std::string& predicted, bool is_angle = false) {
     FigureRow row{label,
                   compare.number_or_nan(s + mean),
                   s + mean,
                   spread.empty() ? NAN : compare.number_or_nan(s + spread),
                   spread.empty() ? std::string() : s + spread,
                   compare.number_or_nan(p + predicted),
-                  p + predicted};
+                  p + predicted,
+                  is_angle};
     if (!std::isnan(row.simulated) || !std::isnan(row.predicted)) rows.push_back(row);
   };
   add("flight [s]", "flight_mean_s", "flight_std_s", "flight_s");
@@ -91,13 +92,14 @@ std::string steady_state_html(const JsonFile& compare) {
     const std::string e = std::string(edge) + ".", name = std::string(edge) + " arm";
     add("contact from the pivot, " + name + " [m]", e + "contact_mean_m", e + "contact_std_m", "contact_m");
     add("impact phase, " + name + " [rad]", e + "phase_mean_rad", e + "phase_std_rad",
-        std::string("phase_") + edge + "_rad");
+        std::string("phase_") + edge + "_rad", true);
     add("Vr after the impact, " + name + " [m/s]", e + "Vr_mean_mps", "", "Vr_mps");
     add("Vn after the impact, " + name + " [m/s]", e + "Vn_mean_mps", "", "Vn_mps");
     add("R, " + name + " [m]", e + "R_mean_m", "", "R_m");
   }
   return "<p>The physics over the steady window against the orbit's fixed point (6.44), (6.48)-(6.51), "
-         "(6.58). The left arm's predicted phase is phi_r + (2m - 1) pi, not wrapped.</p>\n" +
+         "(6.58). The left arm's predicted phase is phi_r + (2m - 1) pi as compare.json holds it; phase "
+         "differences are taken modulo 2 pi.</p>\n" +
          figure_table(rows);
 }
 

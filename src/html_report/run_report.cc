@@ -36,7 +36,8 @@ std::string outcome_html(const JsonFile& summary) {
 
 // One figure, per arm or for both: a row when the run or the prediction has a value.
 void add_figure(std::vector<FigureRow>& rows, const JsonFile& summary, const std::string& label,
-                const std::string& mean, const std::string& spread, const std::string& predicted) {
+                const std::string& mean, const std::string& spread, const std::string& predicted,
+                bool is_angle = false) {
   const std::string s = "steady_state.";
   FigureRow row{label,
                 summary.number_or_nan(s + mean),
@@ -44,7 +45,8 @@ void add_figure(std::vector<FigureRow>& rows, const JsonFile& summary, const std
                 spread.empty() ? NAN : summary.number_or_nan(s + spread),
                 spread.empty() ? std::string() : s + spread,
                 summary.number_or_nan(s + predicted),
-                s + predicted};
+                s + predicted,
+                is_angle};
   if (!std::isnan(row.simulated) || !std::isnan(row.predicted)) rows.push_back(row);
 }
 
@@ -58,11 +60,12 @@ std::string steady_state_html(const JsonFile& summary) {
     add_figure(rows, summary, "impact position, " + name + " [m]", "position_mean_m" + i, "position_std_m" + i,
                "predicted_position_m" + i);
     add_figure(rows, summary, "impact phase, " + name + " [rad]", "phase_mean_rad" + i, "phase_std_rad" + i,
-               "predicted_phase_rad" + i);
+               "predicted_phase_rad" + i, true);
   }
   if (rows.empty()) return "<p>No steady-state figures: the run made too few impacts.</p>";
   return "<p>Over the steady-state window (the last quarter of the impacts), beside the analytic "
-         "prediction of the orbit the scenario aims at (docs/recording.md).</p>\n" +
+         "prediction of the orbit the scenario aims at (docs/recording.md). Phase differences are taken modulo "
+         "2 pi.</p>\n" +
          figure_table(rows);
 }
 

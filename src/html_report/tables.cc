@@ -18,8 +18,9 @@ std::string text_cell(const std::string& text) { return element("td", escape(tex
 std::string figure_table(const std::vector<FigureRow>& rows) {
   std::vector<std::vector<std::string>> cells;
   for (const FigureRow& r : rows) {
-    const double difference = r.simulated - r.predicted;
-    const double relative = r.predicted != 0 ? difference / std::abs(r.predicted) : NAN;
+    double difference = r.simulated - r.predicted;
+    if (r.is_angle) difference -= 2 * M_PI * std::ceil((difference - M_PI) / (2 * M_PI));
+    const double relative = r.predicted != 0 && !r.is_angle ? difference / std::abs(r.predicted) : NAN;
     cells.push_back({text_cell(r.label), number_cell(r.simulated, r.simulated_key),
                      number_cell(r.spread, r.spread_key, 3), number_cell(r.predicted, r.predicted_key),
                      number_cell(difference, {}, 3),

@@ -22,10 +22,13 @@ struct FigureRow {
   std::string spread_key;
   double predicted = 0;  // NaN: no prediction
   std::string predicted_key;
+  // A phase [rad]: the difference is taken modulo 2 pi, into (-pi, pi], and
+  // has no relative size.
+  bool is_angle = false;
 };
 
 // Columns: figure, simulated, spread, predicted, difference (simulated -
-// predicted), relative difference.
+// predicted), relative difference (over |predicted|).
 std::string figure_table(const std::vector<FigureRow>& rows);
 
 // A table with a header row; cells are given as HTML (<td>...</td> each).
