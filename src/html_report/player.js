@@ -93,8 +93,11 @@
     }
     var margin = 0.04 * Math.max(box.x1 - box.x0, box.y1 - box.y0);
     box.x0 -= margin; box.x1 += margin; box.y0 -= margin; box.y1 += margin;
-    var width = canvas.width;
-    var height = Math.round(Math.min(760, Math.max(320, width * (box.y1 - box.y0) / (box.x1 - box.x0))));
+    // At most 960 x 760 CSS pixels, the box's shape (a tall view, the ball's
+    // flights, gets a narrower canvas).
+    var aspect = (box.y1 - box.y0) / (box.x1 - box.x0);
+    var width = Math.round(Math.max(320, Math.min(canvas.width, 760 / aspect)));
+    var height = Math.round(Math.min(760, Math.max(240, width * aspect)));
     var scale = Math.min(width / (box.x1 - box.x0), height / (box.y1 - box.y0));
     return {width: width, height: height, scale: scale,
             originX: width / 2 - scale * (box.x0 + box.x1) / 2, originY: height / 2 + scale * (box.y0 + box.y1) / 2};
