@@ -333,6 +333,7 @@
   document.addEventListener('keydown', function (event) {
     var tag = event.target && event.target.tagName;
     if (tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA') return;
+    if (tag === 'BUTTON' && event.key === ' ') return;  // the button's own click
     if (event.key === ' ') { event.preventDefault(); if (state.playing) pause(); else play(); }
     else if (event.key === 'ArrowRight') { event.preventDefault(); nextImpact(); }
     else if (event.key === 'ArrowLeft') { event.preventDefault(); previousImpact(); }

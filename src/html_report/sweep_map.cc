@@ -66,6 +66,9 @@ double smallest_step(std::vector<double> values) {
 
 std::string number(double v) { return display_number(v, 6); }
 
+// map.csv's flags are "yes" or "no".
+bool yes(const std::string& flag) { return flag == "yes" || flag == "1" || flag == "true"; }
+
 }  // namespace
 
 std::string sweep_map_svg(const fs::path& dir, const std::string& display_dir, const std::string& x_label,
@@ -108,10 +111,9 @@ std::string sweep_map_svg(const fs::path& dir, const std::string& display_dir, c
   for (const Cell& c : cells) {
     std::string tip = "cell " + std::to_string(c.index) + ": " + x_label + " = " + number(c.x) + ", " + y_label +
                       " = " + number(c.y) + "\nsimulated: " + c.simulated + "\nanalytic: " +
-                      (c.exists == "1" || c.exists == "true" ? (c.stable == "1" || c.stable == "true" ? "stable" : "unstable")
-                                                             : "no orbit") +
+                      (yes(c.exists) ? (yes(c.stable) ? "stable" : "unstable") : "no orbit") +
                       (std::isnan(c.radius) ? "" : " (spectral radius " + display_number(c.radius, 4) + ")") +
-                      "\n" + (c.agrees == "1" || c.agrees == "true" ? "agrees" : "disagrees") +
+                      "\n" + (yes(c.agrees) ? "agrees" : "disagrees") +
                       "\nclick: the cell's record cells/" + std::to_string(c.index) + ".json";
     svg += "<a href=\"cells/" + std::to_string(c.index) + ".json\"><rect class=\"cell\" data-index=\"" +
            std::to_string(c.index) + "\" data-simulated=\"" + escape(c.simulated) + "\" x=\"" +

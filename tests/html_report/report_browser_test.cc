@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -351,7 +352,26 @@ TEST_F(ReportInBrowser, SweepReportMapsEveryCellWithItsVerdictAndRecord) {
       href: r.parentElement.getAttribute('href')}))))")
                                      .get<std::string>());
   ASSERT_EQ(cells.size(), 9u);
+  // map.csv's verdicts, by cell index.
+  std::map<std::string, std::string> agrees, exists;
+  {
+    std::ifstream csv(directories_->sweep / "map.csv");
+    std::string line;
+    std::getline(csv, line);
+    ASSERT_EQ(line, "index,x,y,simulated,analytic_exists,analytic_spectral_radius,analytic_stable,agrees");
+    while (std::getline(csv, line)) {
+      std::vector<std::string> c;
+      std::stringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) c.push_back(cell);
+      ASSERT_EQ(c.size(), 8u) << line;
+      agrees[c[0]] = c[7];
+      exists[c[0]] = c[4];
+    }
+  }
   for (const json& cell : cells) {
+    const std::string index = cell["index"], title = cell["title"];
+    EXPECT_NE(title.find(agrees[index] == "yes" ? "\nagrees" : "\ndisagrees"), std::string::npos) << title;
+    EXPECT_EQ(title.find("no orbit") == std::string::npos, exists[index] == "yes") << title;
     const json record = read_json(directories_->sweep / cell["href"].get<std::string>());
     EXPECT_EQ(std::to_string(record["index"].get<int>()), cell["index"].get<std::string>());
     EXPECT_NE(cell["title"].get<std::string>().find("simulated: " + cell["simulated"].get<std::string>()),
