@@ -4,6 +4,11 @@
 // frame pays). Real time, not CPU time: ffmpeg works in another process.
 // A one-minute recording at 30 frames/s renders faster than real time when
 // render+encode exceeds 30 frames/s.
+//
+// The renderer's two savings can be switched off (argument `still`: the
+// still background drawn once, 0 draws it every frame; `queued`: the encoder's
+// writer thread, 0 writes each frame before drawing the next), so each one's
+// worth is measured in the same run as the defaults.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -65,11 +70,23 @@ void BM_BareClearReadback(benchmark::State& state) {
 }
 BENCHMARK(BM_BareClearReadback)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+FrameRendererOptions renderer_options(Antialiasing antialiasing, bool still) {
+  FrameRendererOptions options{kWidth, kHeight, "table", antialiasing, {}};
+  options.cache_still_items = still;
+  return options;
+}
+
+std::string label_of(Antialiasing antialiasing, bool still, bool queued) {
+  return std::string(to_string(antialiasing)) + (still ? "" : ", no still background") +
+         (queued ? "" : ", no writer thread");
+}
+
 void BM_RenderReadback(benchmark::State& state) {
   const Recording recording = ten_seconds();
   const auto antialiasing = static_cast<Antialiasing>(state.range(0));
-  state.SetLabel(to_string(antialiasing));
-  FrameRenderer renderer(recording, {kWidth, kHeight, "table", antialiasing, {}});
+  const bool still = state.range(1) != 0;
+  state.SetLabel(label_of(antialiasing, still, true));
+  FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   Image image;
   int frame = 0;
   for (auto _ : state) {
@@ -80,25 +97,34 @@ void BM_RenderReadback(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderReadback)
-    ->Arg(static_cast<int>(Antialiasing::kEdgeFilter))
-    ->Arg(static_cast<int>(Antialiasing::kMultisample))
-    ->Arg(static_cast<int>(Antialiasing::kNone))
-    ->ArgName("antialiasing")->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 0})
+    ->Args({static_cast<int>(Antialiasing::kMultisample), 1})
+    ->Args({static_cast<int>(Antialiasing::kNone), 1})
+    ->ArgNames({"antialiasing", "still"})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One iteration: a whole 150-frame clip, from starting ffmpeg to its finished MP4.
+// One iteration: a whole 150-frame clip, from starting ffmpeg to its finished
+// MP4, drawn and encoded as render_run_directory does.
 void BM_RenderEncode(benchmark::State& state) {
   constexpr int kClipFrames = 150;
   const Recording recording = ten_seconds();
   const auto antialiasing = static_cast<Antialiasing>(state.range(0));
-  state.SetLabel(to_string(antialiasing));
-  FrameRenderer renderer(recording, {kWidth, kHeight, "table", antialiasing, {}});
+  const bool still = state.range(1) != 0, queued = state.range(2) != 0;
+  state.SetLabel(label_of(antialiasing, still, queued));
+  FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   const auto video = std::filesystem::temp_directory_path() / ("wiper-render-bench-" + std::to_string(::getpid()) + ".mp4");
   Image image;
   for (auto _ : state) {
     FfmpegEncoder encoder({video, kWidth, kHeight, 30, "ffmpeg"});
     for (int frame = 0; frame < kClipFrames; ++frame) {
       renderer.render(frame, image);
-      encoder.write(image);
+      if (queued) {
+        encoder.submit(image);
+      } else {
+        // The writer thread's baseline: the next frame waits until this one is written.
+        encoder.write(image);
+        encoder.drain();
+      }
     }
     encoder.finish();
   }
@@ -107,9 +133,11 @@ void BM_RenderEncode(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations() * kClipFrames), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderEncode)
-    ->Arg(static_cast<int>(Antialiasing::kEdgeFilter))
-    ->Arg(static_cast<int>(Antialiasing::kMultisample))
-    ->ArgName("antialiasing")
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 1})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 0})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 0, 0})
+    ->Args({static_cast<int>(Antialiasing::kMultisample), 1, 1})
+    ->ArgNames({"antialiasing", "still", "queued"})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

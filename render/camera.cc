@@ -62,25 +62,25 @@ Eigen::Affine3d table_to_world(double incline_rad) {
 
 std::vector<std::string> camera_names() { return {"table", "tilt"}; }
 
-Camera make_camera(const std::string& name, const RecordingGeometry& g, PlantShape plant, int width, int height,
-                   const Viewport& viewport) {
+Camera make_camera(const std::string& name, const TableExtent& table, const RecordingGeometry& g, PlantShape plant,
+                   int width, int height, const Viewport& viewport) {
   Camera camera;
   camera.name = name;
   camera.viewport = viewport;
   camera.image_width = width;
   camera.image_height = height;
   const Eigen::Affine3d to_world = table_to_world(drawn_incline(g, plant));
-  const Eigen::Vector3d centre_table(0, g.table_origin_y_m + g.table_length_m / 2, 0);
+  const Eigen::Vector3d centre_table(0, table.origin_y_m + table.length_m / 2, 0);
   const Eigen::Vector3d centre = to_world * centre_table;
   const double aspect = static_cast<double>(viewport.width) / viewport.height;
-  const double extent = std::hypot(g.table_width_m, g.table_length_m);
+  const double extent = std::hypot(table.width_m, table.length_m);
   if (name == "table") {
     // Look down the table's normal with the table's y as up; a 4% margin.
     const Eigen::Vector3d normal = to_world.linear() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d up = to_world.linear() * Eigen::Vector3d::UnitY();
     camera.view = look_at(centre + normal * extent, centre, up);
     camera.towards_light = normal;
-    const double half_height = 0.52 * std::max(g.table_length_m, g.table_width_m / aspect);
+    const double half_height = 0.52 * std::max(table.length_m, table.width_m / aspect);
     camera.projection = orthographic(half_height * aspect, half_height, 0.01 * extent, 3 * extent);
     return camera;
   }

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 
 #include "render/recording.h"
+#include "render/table_extent.h"
 
 namespace wiper::render {
 
@@ -47,9 +48,14 @@ struct Camera {
 Eigen::Affine3d table_to_world(double incline_rad);
 
 std::vector<std::string> camera_names();
-// Frames the table rectangle of `geometry` in `viewport` of an image of
-// width x height. Throws ParameterError for an unknown name.
-Camera make_camera(const std::string& name, const RecordingGeometry& geometry, PlantShape plant, int width,
-                   int height, const Viewport& viewport);
+// Frames the drawn table `table` (of a plant of `geometry`) in `viewport` of
+// an image of width x height. Throws ParameterError for an unknown name.
+Camera make_camera(const std::string& name, const TableExtent& table, const RecordingGeometry& geometry,
+                   PlantShape plant, int width, int height, const Viewport& viewport);
+// Frames the recorded table of `geometry`.
+inline Camera make_camera(const std::string& name, const RecordingGeometry& geometry, PlantShape plant, int width,
+                          int height, const Viewport& viewport) {
+  return make_camera(name, recorded_table(geometry), geometry, plant, width, height, viewport);
+}
 
 }  // namespace wiper::render

@@ -21,33 +21,19 @@ namespace wiper::render {
 
 namespace {
 
-// Blocks SIGPIPE on this thread while writing to ffmpeg, so that an ffmpeg
-// that died makes write() fail with EPIPE instead of killing the program;
-// a SIGPIPE raised meanwhile is consumed before the mask is restored.
-class SigpipeBlocked {
- public:
-  SigpipeBlocked() {
-    sigemptyset(&pipe_);
-    sigaddset(&pipe_, SIGPIPE);
-    sigset_t pending;
-    sigpending(&pending);
-    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
-    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
-  }
-  ~SigpipeBlocked() {
-    sigset_t pending;
-    sigpending(&pending);
-    if (!was_pending_ && sigismember(&pending, SIGPIPE) == 1) {
-      const timespec zero{0, 0};
-      sigtimedwait(&pipe_, nullptr, &zero);
+// Writes all of `data` to `fd`; false when the reader has gone.
+bool write_all(int fd, const std::uint8_t* data, size_t left) {
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return false;
     }
-    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+    data += n;
+    left -= static_cast<size_t>(n);
   }
-
- private:
-  sigset_t pipe_{}, old_{};
-  bool was_pending_ = false;
-};
+  return true;
+}
 
 std::string tail_of(const std::filesystem::path& log) {
   std::ifstream in(log);
@@ -107,9 +93,58 @@ FfmpegEncoder::FfmpegEncoder(const EncoderOptions& options) : options_(options) 
     throw RenderError("cannot start '" + options.program + "': " + std::strerror(spawned));
   }
   pipe_ = fds[1];
+  writer_ = std::thread([this] { write_queued(); });
+}
+
+void FfmpegEncoder::write_queued() {
+  // An ffmpeg that died makes write() fail with EPIPE instead of killing the
+  // program: SIGPIPE stays blocked on this thread, which ends after it.
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queued_.empty() || closing_; });
+    if (queued_.empty()) return;
+    Image frame = std::move(queued_.front());
+    queued_.pop_front();
+    writing_ = true;
+    lock.unlock();
+    const bool written = write_all(pipe_, frame.pixels.data(), frame.pixels.size());
+    lock.lock();
+    writing_ = false;
+    spare_.push_back(std::move(frame));
+    changed_.notify_all();
+    if (!written) {
+      broken_ = true;
+      queued_.clear();
+      return;
+    }
+  }
+}
+
+void FfmpegEncoder::stop_writer() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  writer_.join();
 }
 
 FfmpegEncoder::~FfmpegEncoder() {
+  if (writer_.joinable()) {
+    // Unfinished: drop what waits, and stop ffmpeg so that a write in
+    // progress returns.
+    {
+      std::lock_guard lock(mutex_);
+      queued_.clear();
+    }
+    if (child_ > 0) kill(child_, SIGTERM);
+    stop_writer();
+  }
   if (pipe_ >= 0) close(pipe_);
   if (child_ > 0) {
     kill(child_, SIGTERM);
@@ -129,6 +164,7 @@ int FfmpegEncoder::wait_for_child() {
 }
 
 void FfmpegEncoder::fail(const std::string& what) {
+  stop_writer();
   if (pipe_ >= 0) close(pipe_);
   pipe_ = -1;
   int status = 0;
@@ -140,28 +176,41 @@ void FfmpegEncoder::fail(const std::string& what) {
   throw RenderError(message);
 }
 
-void FfmpegEncoder::write(const Image& frame) {
+void FfmpegEncoder::submit(Image& frame) {
   if (frame.width != options_.width || frame.height != options_.height)
     throw RenderError("a frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
                       " for a video of " + std::to_string(options_.width) + "x" + std::to_string(options_.height));
   if (pipe_ < 0) throw RenderError("the encoder of " + options_.output.string() + " is closed");
-  SigpipeBlocked blocked;
-  const std::uint8_t* data = frame.pixels.data();
-  size_t left = frame.pixels.size();
-  while (left > 0) {
-    const ssize_t n = ::write(pipe_, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail("stopped reading frames");
-    }
-    data += n;
-    left -= static_cast<size_t>(n);
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queued_.size() < kQueuedFrames || broken_; });
+  if (broken_) {
+    lock.unlock();
+    fail("stopped reading frames");
   }
+  queued_.push_back(std::move(frame));
+  frame = Image();
+  if (!spare_.empty()) {
+    frame = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  lock.unlock();
+  changed_.notify_all();
   ++frames_;
+}
+
+void FfmpegEncoder::drain() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return (queued_.empty() && !writing_) || broken_; });
+  if (broken_) {
+    lock.unlock();
+    fail("stopped reading frames");
+  }
 }
 
 void FfmpegEncoder::finish() {
   if (pipe_ < 0) throw RenderError("the encoder of " + options_.output.string() + " is closed");
+  stop_writer();
+  if (broken_) fail("stopped reading frames");
   close(pipe_);
   pipe_ = -1;
   const int status = wait_for_child();

@@ -3,10 +3,17 @@
 // frames go down a pipe to its standard input (linking libavcodec would make
 // the binary GPL-bound; the pipe keeps the project free of that). The video
 // appears under its final name only when ffmpeg has finished successfully.
+// A writer thread of the encoder's own feeds the pipe, so that drawing the
+// next frame overlaps with ffmpeg taking the last one (submit()).
 
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <sys/types.h>
+#include <thread>
+#include <vector>
 
 #include "render/image.h"
 
@@ -28,13 +35,27 @@ class FfmpegEncoder {
   FfmpegEncoder(const FfmpegEncoder&) = delete;
   FfmpegEncoder& operator=(const FfmpegEncoder&) = delete;
 
-  // Throws RenderError when the image has the wrong size or ffmpeg stopped
-  // reading (with the end of its error output).
-  void write(const Image& frame);
+  // Queues `frame` for the writer thread and gives back in `frame` a buffer
+  // already written, to draw the next frame into: frames are swapped, never
+  // copied. Waits while kQueuedFrames frames wait already. Throws RenderError
+  // when the image has the wrong size or ffmpeg stopped reading (with the end
+  // of its error output).
+  void submit(Image& frame);
+  // submit() of a copy.
+  void write(const Image& frame) {
+    Image copy = frame;
+    submit(copy);
+  }
+  // Waits until every submitted frame is in ffmpeg's pipe (benchmarks: the
+  // baseline without overlap). Throws like submit().
+  void drain();
   // Closes the stream, waits for ffmpeg and moves the video into place.
   // Throws RenderError when ffmpeg fails.
   void finish();
   int frames_written() const { return frames_; }
+
+  // Frames drawn ahead of the one ffmpeg is taking: two, a double buffer.
+  static constexpr size_t kQueuedFrames = 2;
 
  private:
   EncoderOptions options_;
@@ -43,6 +64,18 @@ class FfmpegEncoder {
   int pipe_ = -1;
   int frames_ = 0;
 
+  // The writer thread and what it shares with the caller, under mutex_.
+  std::thread writer_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Image> queued_;
+  std::vector<Image> spare_;
+  bool closing_ = false;
+  bool writing_ = false;
+  bool broken_ = false;  // ffmpeg stopped reading
+
+  void write_queued();
+  void stop_writer();
   [[noreturn]] void fail(const std::string& what);
   int wait_for_child();
 };

@@ -18,6 +18,7 @@ struct FrameRendererOptions {
   std::string camera = "table";
   Antialiasing antialiasing = Antialiasing::kEdgeFilter;
   std::filesystem::path models_dir;  // empty: default_models_directory()
+  bool cache_still_items = true;     // GlRendererOptions::cache_still_items
 };
 
 class FrameRenderer {
@@ -32,10 +33,14 @@ class FrameRenderer {
     return image;
   }
   const Camera& camera() const { return camera_; }
+  const TableExtent& table() const { return table_; }
+  // How often the still background was drawn (gl_renderer.h).
+  int still_draws() const { return gl_->still_draws(); }
   const FrameLayout& layout() const { return layout_; }
 
  private:
   const Recording& recording_;
+  TableExtent table_;
   FrameLayout layout_;
   Camera camera_;
   std::unique_ptr<GlRenderer> gl_;

@@ -2,7 +2,8 @@
 // Draws Scenes offscreen with OpenGL (an OSMesa core-profile context): GLSL
 // shading with a directional light, a depth buffer, anti-aliasing, and the
 // frame read back as an Image (rows top-down). The meshes are uploaded once,
-// at construction.
+// at construction; the still part of a scene is drawn once and reused while it
+// stays the same (GlRendererOptions::cache_still_items).
 
 #include <memory>
 #include <string>
@@ -26,6 +27,12 @@ struct GlRendererOptions {
   int width = 1280;
   int height = 720;
   Antialiasing antialiasing = Antialiasing::kEdgeFilter;
+  // Draw the scene's still items (DrawItem::still: the table, its air holes,
+  // the stand) once into a background kept with its depth, and start every
+  // frame from a copy of it; with the edge filter, filter again only where a
+  // frame differs from that background. The frames are the same bytes either
+  // way (tests/render/frame_image_test.cc); false is the benchmarks' baseline.
+  bool cache_still_items = true;
 };
 
 class GlRenderer {
@@ -47,6 +54,8 @@ class GlRenderer {
   // Clears and reads back only: the floor of any frame's cost (benchmarks).
   void clear_and_read(Image& image);
 
+  // Times the still background was drawn (once per camera and recording).
+  int still_draws() const;
   // Samples per pixel of the scene's framebuffer (4 for multisampling, else 1).
   int samples() const;
   const std::string& gl_version() const;

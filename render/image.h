@@ -3,6 +3,7 @@
 // picture), as PNG files and ffmpeg's rgb24 expect them.
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace wiper::render {
@@ -22,6 +23,15 @@ struct Image {
   Rgb at(int x, int y) const {
     const std::uint8_t* p = &pixels[offset(x, y)];
     return {p[0], p[1], p[2]};
+  }
+  // Fills the rectangle (clipped to the image) with `c`.
+  void fill(int x0, int y0, int w, int h, Rgb c) {
+    const int xa = x0 < 0 ? 0 : x0, xb = x0 + w > width ? width : x0 + w;
+    const int ya = y0 < 0 ? 0 : y0, yb = y0 + h > height ? height : y0 + h;
+    if (xa >= xb || ya >= yb) return;
+    for (int x = xa; x < xb; ++x) set(x, ya, c);
+    const size_t bytes = static_cast<size_t>(xb - xa) * 3;
+    for (int y = ya + 1; y < yb; ++y) std::memcpy(&pixels[offset(xa, y)], &pixels[offset(xa, ya)], bytes);
   }
   void set(int x, int y, Rgb c) {
     if (!contains(x, y)) return;

@@ -50,6 +50,12 @@ OffscreenContext::OffscreenContext(int width, int height)
   }
 }
 
+void OffscreenContext::make_current() {
+  if (OSMesaGetCurrentContext() == impl_->context) return;
+  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw RenderError("OSMesa could not make its context current");
+}
+
 OffscreenContext::~OffscreenContext() {
   if (impl_ && impl_->context) OSMesaDestroyContext(impl_->context);
 }

@@ -1,7 +1,8 @@
 #pragma once
 // An OpenGL 3.3+ core-profile context without a display or a GPU: OSMesa
 // (Mesa's llvmpipe rasteriser) drawing into memory. One context per object;
-// it is made current on construction, on the calling thread.
+// it is made current on construction, on the calling thread, and again by
+// make_current() (several renderers may live at once; each draws in its own).
 
 #include <memory>
 #include <string>
@@ -17,6 +18,9 @@ class OffscreenContext {
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // Makes this context the calling thread's current one (nothing when it is).
+  void make_current();
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -84,12 +84,13 @@ RenderSummary render_run_directory(const std::filesystem::path& run_directory, c
   Image image;
   for (size_t i = 0; i < frames.size(); ++i) {
     renderer.render(frames[i], image);
-    if (encoder) encoder->write(image);
     if (!options.frames_dir.empty()) {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%06zu.png", i);
       write_png(options.frames_dir / name, image);
     }
+    // The encoder's thread writes this frame while the next one is drawn.
+    if (encoder) encoder->submit(image);
     if (options.progress)
       progress.update(static_cast<double>(i + 1) / static_cast<double>(frames.size()),
                       frames_done(i + 1, frames.size(), rendering_start));

@@ -17,6 +17,10 @@ struct DrawItem {
   Model model = Model::kTable;
   Eigen::Affine3d transform = Eigen::Affine3d::Identity();  // model to world
   Rgba colour;  // a < 1: translucent, drawn after every opaque item
+  // Part of the still background (the table, its holes, the stand): the same
+  // in every frame of a recording, so the renderer may draw it once and copy
+  // it (gl_renderer.h). Still items come before the others in `items`.
+  bool still = false;
 };
 
 struct Scene {

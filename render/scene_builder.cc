@@ -36,23 +36,23 @@ Eigen::Affine3d scaled_at(const Eigen::Vector3d& at, double sx, double sy, doubl
 
 // The 3D view's cue for the slope: a floor under the table and four vertical
 // legs from it to the slab's underside, so the table visibly climbs.
-void add_stand(Scene& scene, const RecordingGeometry& g, double incline_rad) {
-  const double thickness = 0.03 * g.table_length_m, leg = 0.03 * g.table_width_m;
+void add_stand(Scene& scene, const TableExtent& g, double incline_rad) {
+  const double thickness = 0.03 * g.length_m, leg = 0.03 * g.width_m;
   const double s = std::sin(incline_rad), c = std::cos(incline_rad);
-  const double y_low = g.table_origin_y_m, y_high = y_low + g.table_length_m;
+  const double y_low = g.origin_y_m, y_high = y_low + g.length_m;
   // The underside at table-plane y, in world (y, z).
   const auto under = [&](double y) { return Eigen::Vector2d(y * c + thickness * s, y * s - thickness * c); };
-  const double floor_z = under(y_low).y() - 0.25 * g.table_length_m;
+  const double floor_z = under(y_low).y() - 0.25 * g.length_m;
   const Eigen::Vector2d mid = (under(y_low) + under(y_high)) / 2;
   scene.items.push_back({Model::kTable,
-                         scaled_at({0, mid.x() - 0.8 * g.table_length_m, floor_z}, 1.6 * g.table_width_m,
-                                   1.6 * g.table_length_m, 0.02 * g.table_length_m),
-                         palette::kFloor});
-  for (double x : {-g.table_width_m / 2 + leg, g.table_width_m / 2})
+                         scaled_at({0, mid.x() - 0.8 * g.length_m, floor_z}, 1.6 * g.width_m,
+                                   1.6 * g.length_m, 0.02 * g.length_m),
+                         palette::kFloor, true});
+  for (double x : {-g.width_m / 2 + leg, g.width_m / 2})
     for (double y : {y_low + 2 * leg, y_high - leg}) {
       const Eigen::Vector2d top = under(y);
       scene.items.push_back({Model::kArm, scaled_at({x - leg, top.x(), floor_z}, leg, leg, top.y() - floor_z),
-                             palette::kMotor});
+                             palette::kMotor, true});
     }
 }
 
@@ -103,18 +103,18 @@ ArmPlacement arm_placement(const RecordingMeta& meta, int arm, double position) 
   return p;
 }
 
-Mesh air_hole_pattern(const RecordingGeometry& g, const Mesh& unit_hole) {
+Mesh air_hole_pattern(const TableExtent& g, const Mesh& unit_hole) {
   double pitch = kHolePitch_m;
   const auto count = [&](double extent) { return static_cast<long>(std::floor(extent / pitch)); };
-  while (count(g.table_width_m) * count(g.table_length_m) > kMaxHoles) pitch *= 2;
-  const long nx = count(g.table_width_m), ny = count(g.table_length_m);
+  while (count(g.width_m) * count(g.length_m) > kMaxHoles) pitch *= 2;
+  const long nx = count(g.width_m), ny = count(g.length_m);
   const double radius = std::min(kHoleRadius_m, 0.2 * pitch) * pitch / kHolePitch_m;
   Mesh holes;
   for (long j = 0; j < ny; ++j)
     for (long i = 0; i < nx; ++i) {
       // Centred on the table, half a pitch from its edges at least.
       const double x = (static_cast<double>(i) - static_cast<double>(nx - 1) / 2) * pitch;
-      const double y = g.table_origin_y_m + g.table_length_m / 2 + (static_cast<double>(j) - static_cast<double>(ny - 1) / 2) * pitch;
+      const double y = g.origin_y_m + g.length_m / 2 + (static_cast<double>(j) - static_cast<double>(ny - 1) / 2) * pitch;
       holes.append(unit_hole, scaled_at({x, y, kLift_m}, radius, radius, 1).cast<float>());
     }
   return holes;
@@ -132,22 +132,22 @@ double flash_intensity(const Recording& recording, int arm, double t_s) {
   return 0;
 }
 
-Scene build_scene(const Recording& recording, int frame_index, const Camera& camera) {
+Scene build_scene(const Recording& recording, int frame_index, const Camera& camera, const TableExtent& table) {
   const RecordingMeta& meta = recording.meta;
   const RecordingGeometry& g = meta.geometry;
   const Frame& f = recording.frames.at(static_cast<size_t>(frame_index));
   const Eigen::Affine3d to_world = table_to_world(drawn_incline_rad(meta));
   Scene scene;
   scene.camera = camera;
-  const auto add = [&](Model model, const Eigen::Affine3d& in_table, Rgba colour) {
-    scene.items.push_back({model, to_world * in_table, colour});
+  const auto add = [&](Model model, const Eigen::Affine3d& in_table, Rgba colour, bool still = false) {
+    scene.items.push_back({model, to_world * in_table, colour, still});
   };
 
-  add(Model::kTable, scaled_at({0, g.table_origin_y_m, 0}, g.table_width_m, g.table_length_m, 0.03 * g.table_length_m),
-      palette::kTable);
-  add(Model::kAirHoles, Eigen::Affine3d::Identity(), palette::kAirHole);
+  add(Model::kTable, scaled_at({0, table.origin_y_m, 0}, table.width_m, table.length_m, 0.03 * table.length_m),
+      palette::kTable, true);
+  add(Model::kAirHoles, Eigen::Affine3d::Identity(), palette::kAirHole, true);
   // The ball's upright board needs no cue for its slope.
-  if (camera.name == "tilt" && meta.plant != PlantShape::kBall) add_stand(scene, g, drawn_incline_rad(meta));
+  if (camera.name == "tilt" && meta.plant != PlantShape::kBall) add_stand(scene, table, drawn_incline_rad(meta));
 
   const int arms = meta.plant == PlantShape::kBall ? 1 : 2;
   for (int arm = 0; arm < arms; ++arm) {
@@ -156,7 +156,7 @@ Scene build_scene(const Recording& recording, int frame_index, const Camera& cam
     const Eigen::Vector3d d(p.direction.x(), p.direction.y(), 0), n(p.normal.x(), p.normal.y(), 0);
     add(Model::kArm,
         frame(g.arm_length_m * d, g.arm_width_m * n, {0, 0, g.arm_height_m}, {p.base.x(), p.base.y(), 0}),
-        mix(base, palette::kFlash, 0.85 * flash_intensity(recording, arm, f.t_s)));
+        mix(base, palette::kFlash, palette::kFlashMix * flash_intensity(recording, arm, f.t_s)));
     if (meta.plant == PlantShape::kWiper) {
       const double w = g.arm_width_m, h = g.arm_height_m;
       add(Model::kPivot, scaled_at({p.base.x(), p.base.y(), 0}, 0.6 * w, 0.6 * w, 1.4 * h), palette::kPivot);

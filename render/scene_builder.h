@@ -3,7 +3,8 @@
 // recording's geometry (recording.json): the unit meshes of models/ are
 // scaled to it, so the picture always matches the physics. The only sizes of
 // the drawing's own are said here, each derived from the geometry:
-//   - the table slab's thickness: 3% of its length;
+//   - the table's extent (table_extent.h: it holds the arms' reach and the
+//     puck's flights) and its slab's thickness, 3% of its length;
 //   - the air holes: a square grid of pitch 25 mm, holes of radius 2.5 mm (a
 //     scale bar everywhere on the table; the pitch doubles until at most
 //     20000 holes fit, for very large tables);
@@ -20,6 +21,7 @@
 #include "render/mesh.h"
 #include "render/recording.h"
 #include "render/scene.h"
+#include "render/table_extent.h"
 
 namespace wiper::render {
 
@@ -42,13 +44,18 @@ Eigen::Vector2d drawn_puck_centre(const RecordingMeta& meta, double x_m, double 
 // The table plane's incline as drawn (90 deg for the ball).
 double drawn_incline_rad(const RecordingMeta& meta);
 
-// The air holes of the whole table, one mesh (built once per recording).
-Mesh air_hole_pattern(const RecordingGeometry& geometry, const Mesh& unit_hole);
+// The air holes of the whole drawn table, one mesh (built once per recording).
+Mesh air_hole_pattern(const TableExtent& table, const Mesh& unit_hole);
 
 // The flash of `arm` at time t: 1 at an impact on it, fading linearly to 0
 // over kFlashDuration_s.
 double flash_intensity(const Recording& recording, int arm, double t_s);
 
-Scene build_scene(const Recording& recording, int frame, const Camera& camera);
+// The scene of recorded frame `frame` on the drawn table `table`
+// (table_extent.h: drawn_table(recording), computed once by the caller).
+Scene build_scene(const Recording& recording, int frame, const Camera& camera, const TableExtent& table);
+inline Scene build_scene(const Recording& recording, int frame, const Camera& camera) {
+  return build_scene(recording, frame, camera, drawn_table(recording));
+}
 
 }  // namespace wiper::render

@@ -64,6 +64,44 @@ TEST(EdgeFilter, OnlyTheRegionIsTouched) {
     for (int x = 0; x < 40; ++x) EXPECT_EQ(image.at(x, y).r, before.at(x, y).r);
 }
 
+// A background of dots and a frame with a bar and a diagonal drawn over it.
+Image dotted(int w, int h) {
+  Image image(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) image.set(x, y, (x % 7 == 3 && y % 5 == 2) ? Rgb{60, 60, 60} : Rgb{204, 204, 204});
+  return image;
+}
+
+TEST(IncrementalEdgeFilter, GivesTheBytesOfTheWholeFilter) {
+  const Viewport region{2, 1, 150, 60};
+  const Image background = dotted(160, 70);
+  IncrementalEdgeFilter filter;
+  filter.set_background(background, region);
+  for (int shift : {0, 13, 41, 97}) {
+    Image frame = background;
+    for (int y = 10; y < 30; ++y)
+      for (int x = shift; x < shift + 25; ++x) frame.set(x, y, {30, 150, 60});
+    for (int i = 0; i < 60; ++i) frame.set(shift / 2 + i, i, {150, 50, 190});
+    frame.set(1, 1, {255, 0, 0});  // on the region's border: never filtered
+    Image whole = frame;
+    soften_edges(whole, region);
+    Image out;
+    filter.apply(frame, out, region);
+    EXPECT_EQ(out.pixels, whole.pixels) << "shift " << shift;
+  }
+  // The background itself: the filtered background.
+  Image whole = background, out;
+  soften_edges(whole, region);
+  filter.apply(background, out, region);
+  EXPECT_EQ(out.pixels, whole.pixels);
+  // Another region than the background's: filtered whole.
+  const Viewport other{0, 0, 160, 70};
+  whole = background;
+  soften_edges(whole, other);
+  filter.apply(background, out, other);
+  EXPECT_EQ(out.pixels, whole.pixels);
+}
+
 TEST(OffscreenContext, IsACoreProfileOnMesa) {
   const OffscreenContext context(64, 32);
   EXPECT_GE(context.gl_version().front(), '3') << context.gl_version();

@@ -212,6 +212,23 @@ TEST_F(FrameImage, SameRecordingSameBytes) {
   EXPECT_EQ(a.render(7).pixels, b.render(7).pixels);
 }
 
+TEST_F(FrameImage, TheStillBackgroundChangesNoByte) {
+  // Drawing the table once and copying it into every frame (and filtering
+  // again only where a frame differs from it) gives the frames drawn whole.
+  for (Antialiasing antialiasing : kEveryAntialiasing)
+    for (const char* camera : {"table", "tilt"}) {
+      FrameRendererOptions whole{640, 360, camera, antialiasing, {}};
+      whole.cache_still_items = false;
+      FrameRenderer cached(*recording_, {640, 360, camera, antialiasing, {}});
+      FrameRenderer uncached(*recording_, whole);
+      for (int frame : {0, 5, 10, 15, 18})
+        EXPECT_EQ(cached.render(frame).pixels, uncached.render(frame).pixels)
+            << to_string(antialiasing) << ", " << camera << ", frame " << frame;
+      EXPECT_EQ(cached.still_draws(), 1);
+      EXPECT_EQ(uncached.still_draws(), 0);
+    }
+}
+
 TEST_F(FrameImage, PngFrameRoundTrips) {
   FrameRenderer renderer(*recording_, {320, 180, "tilt", Antialiasing::kNone, {}});
   const Image image = renderer.render(3);

@@ -102,10 +102,7 @@ TEST(SceneBuilder, PointPuckIsDrawnWithAVisibleSize) {
 }
 
 TEST(SceneBuilder, AirHolesTileTheTableAtTheirPitch) {
-  RecordingGeometry g;
-  g.table_width_m = 1.1;
-  g.table_length_m = 0.8;
-  g.table_origin_y_m = -0.1;
+  TableExtent g{1.1, 0.8, -0.1};
   Mesh hole;
   hole.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   hole.normals.assign(3, Eigen::Vector3f(0, 0, 1));
@@ -117,8 +114,8 @@ TEST(SceneBuilder, AirHolesTileTheTableAtTheirPitch) {
     EXPECT_GE(p.y(), -0.1f);
     EXPECT_LE(p.y(), 0.7f);
   }
-  g.table_width_m = 50;
-  g.table_length_m = 50;
+  g.width_m = 50;
+  g.length_m = 50;
   EXPECT_LE(air_hole_pattern(g, hole).triangle_count(), 20000u);  // the pitch grows on huge tables
 }
 

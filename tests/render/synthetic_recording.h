@@ -29,6 +29,7 @@ struct SyntheticRun {
   double amplitude_rad = 9 * std::numbers::pi / 180, omega_radps = 1.1 * std::numbers::pi;
   double theta_rad = 40 * std::numbers::pi / 180;
   double puck_radius_m = 0.03;
+  double arm_length_m = 0.6;
   struct Impact {
     double t_s;
     int arm;
@@ -55,10 +56,10 @@ struct SyntheticRun {
                   "  \"backend\": \"physics\",\n  \"frame_rate_hz\": %.17g,\n  \"frames\": %d,\n  \"t0_s\": 0,\n"
                   "  \"end_time_s\": %.17g,\n  \"outcome\": \"completed\",\n  \"ghost\": \"exact-planar\",\n"
                   "  \"geometry\": {\n    \"theta_rad\": %.17g,\n    \"incline_rad\": 0.26179938779914941,\n"
-                  "    \"pivot_separation_m\": 0.1,\n    \"arm_length_m\": 0.6,\n    \"arm_width_m\": 0.02,\n"
+                  "    \"pivot_separation_m\": 0.1,\n    \"arm_length_m\": %.17g,\n    \"arm_width_m\": 0.02,\n"
                   "    \"arm_height_m\": 0.03,\n    \"puck_radius_m\": %.17g,\n    \"puck_thickness_m\": 0.01,\n"
                   "    \"table_width_m\": 1.1,\n    \"table_length_m\": 0.8,\n    \"table_origin_y_m\": -0.1\n  }\n}\n",
-                  plant.c_str(), frame_rate_hz, frames, t(frames - 1), theta_rad, puck_radius_m);
+                  plant.c_str(), frame_rate_hz, frames, t(frames - 1), theta_rad, arm_length_m, puck_radius_m);
     return text;
   }
 
