@@ -14,6 +14,7 @@
 
 #include "core/parameter_error.h"
 #include "render/render_error.h"
+#include "render/yuv420.h"
 
 extern char** environ;
 
@@ -59,10 +60,11 @@ FfmpegEncoder::FfmpegEncoder(const EncoderOptions& options) : options_(options) 
   const std::string size = std::to_string(options.width) + "x" + std::to_string(options.height);
   const std::string rate = format_number(options.fps);
   std::vector<std::string> args = {options.program, "-hide_banner", "-loglevel", "error", "-y",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-video_size", size,
+                                   "-f", "rawvideo", "-pix_fmt", "yuv420p", "-video_size", size,
                                    "-framerate", rate, "-i", "pipe:0", "-an",
                                    "-c:v", "libx264", "-preset", "veryfast", "-crf", "18",
-                                   "-pix_fmt", "yuv420p", "-movflags", "+faststart",
+                                   "-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709",
+                                   "-color_trc", "bt709", "-color_range", "tv", "-movflags", "+faststart",
                                    // Deterministic output: no encoder tag with a version, no creation time.
                                    "-fflags", "+bitexact", "-flags:v", "+bitexact", "-map_metadata", "-1",
                                    "-f", "mp4", partial_.string()};
@@ -103,6 +105,7 @@ void FfmpegEncoder::write_queued() {
   sigemptyset(&pipe_signal);
   sigaddset(&pipe_signal, SIGPIPE);
   pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
+  std::vector<std::uint8_t> planes;
   std::unique_lock lock(mutex_);
   for (;;) {
     changed_.wait(lock, [&] { return !queued_.empty() || closing_; });
@@ -111,10 +114,14 @@ void FfmpegEncoder::write_queued() {
     queued_.pop_front();
     writing_ = true;
     lock.unlock();
-    const bool written = write_all(pipe_, frame.pixels.data(), frame.pixels.size());
+    rgb_to_yuv420(frame, planes);
+    lock.lock();
+    spare_.push_back(std::move(frame));  // free to draw into again
+    changed_.notify_all();
+    lock.unlock();
+    const bool written = write_all(pipe_, planes.data(), planes.size());
     lock.lock();
     writing_ = false;
-    spare_.push_back(std::move(frame));
     changed_.notify_all();
     if (!written) {
       broken_ = true;

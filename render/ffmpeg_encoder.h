@@ -1,10 +1,12 @@
 #pragma once
-// Encodes frames to an H.264 MP4 through the `ffmpeg` program: raw rgb24
-// frames go down a pipe to its standard input (linking libavcodec would make
-// the binary GPL-bound; the pipe keeps the project free of that). The video
+// Encodes frames to an H.264 MP4 through the `ffmpeg` program: raw 4:2:0
+// frames (yuv420.h; BT.709, and the video says so) go down a pipe to its
+// standard input (linking libavcodec would make the binary GPL-bound; the
+// pipe keeps the project free of that). The video
 // appears under its final name only when ffmpeg has finished successfully.
-// A writer thread of the encoder's own feeds the pipe, so that drawing the
-// next frame overlaps with ffmpeg taking the last one (submit()).
+// A writer thread of the encoder's own converts each frame and feeds the
+// pipe, so that drawing the next frame overlaps with converting and writing
+// the last one (submit()).
 
 #include <condition_variable>
 #include <deque>
