@@ -8,12 +8,16 @@
 // The renderer's two savings can be switched off (argument `still`: the
 // still background drawn once, 0 draws it every frame; `queued`: the encoder's
 // writer thread, 0 writes each frame before drawing the next), so each one's
-// worth is measured in the same run as the defaults.
+// worth is measured in the same run as the defaults. cpu_ms_per_frame adds
+// the CPU time of every thread and of ffmpeg: on a loaded machine the
+// frames per second measure the share of the cores the run got, while this
+// stays what a frame costs (two idle cores give at most 2000 / it frames/s).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "render/ffmpeg_encoder.h"
@@ -57,6 +61,19 @@ Recording ten_seconds() {
     r.reference_flight_s.push_back(half_period);
   }
   return r;
+}
+
+// CPU seconds used so far by this process (all its threads) and by its
+// finished children (ffmpeg): what a frame costs whatever else the machine runs.
+double cpu_seconds() {
+  double total = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage usage{};
+    getrusage(who, &usage);
+    for (const timeval& t : {usage.ru_utime, usage.ru_stime})
+      total += static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6;
+  }
+  return total;
 }
 
 void BM_BareClearReadback(benchmark::State& state) {
@@ -114,6 +131,7 @@ void BM_RenderEncode(benchmark::State& state) {
   FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   const auto video = std::filesystem::temp_directory_path() / ("wiper-render-bench-" + std::to_string(::getpid()) + ".mp4");
   Image image;
+  const double cpu_start = cpu_seconds();
   for (auto _ : state) {
     FfmpegEncoder encoder({video, kWidth, kHeight, 30, "ffmpeg"});
     for (int frame = 0; frame < kClipFrames; ++frame) {
@@ -128,9 +146,10 @@ void BM_RenderEncode(benchmark::State& state) {
     }
     encoder.finish();
   }
+  const double frames = static_cast<double>(state.iterations() * kClipFrames);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (cpu_seconds() - cpu_start) / frames;
   std::filesystem::remove(video);
-  state.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * kClipFrames), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderEncode)
     ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 1})
