@@ -56,7 +56,7 @@ struct SyntheticRun {
                   "  \"backend\": \"physics\",\n  \"frame_rate_hz\": %.17g,\n  \"frames\": %d,\n  \"t0_s\": 0,\n"
                   "  \"end_time_s\": %.17g,\n  \"outcome\": \"completed\",\n  \"ghost\": \"exact-planar\",\n"
                   "  \"geometry\": {\n    \"theta_rad\": %.17g,\n    \"incline_rad\": 0.26179938779914941,\n"
-                  "    \"pivot_separation_m\": 0.1,\n    \"arm_length_m\": %.17g,\n    \"arm_width_m\": 0.02,\n"
+                  "    \"pivot_separation_m\": 0.1,\n    \"arm_length_m\": %g,\n    \"arm_width_m\": 0.02,\n"
                   "    \"arm_height_m\": 0.03,\n    \"puck_radius_m\": %.17g,\n    \"puck_thickness_m\": 0.01,\n"
                   "    \"table_width_m\": 1.1,\n    \"table_length_m\": 0.8,\n    \"table_origin_y_m\": -0.1\n  }\n}\n",
                   plant.c_str(), frame_rate_hz, frames, t(frames - 1), theta_rad, arm_length_m, puck_radius_m);
