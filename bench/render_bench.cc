@@ -6,8 +6,9 @@
 // render+encode exceeds 30 frames/s.
 //
 // The renderer's two savings can be switched off (argument `still`: the
-// still background drawn once, 0 draws it every frame; `queued`: the encoder's
-// writer thread, 0 writes each frame before drawing the next), so each one's
+// still background drawn once, 0 draws it every frame; `queued`: frames
+// queued for the encoder's writer thread, 0 waits until each frame is
+// converted and in ffmpeg's pipe before drawing the next), so each one's
 // worth is measured in the same run as the defaults. cpu_ms_per_frame adds
 // the CPU time of every thread and of ffmpeg: on a loaded machine the
 // frames per second measure the share of the cores the run got, while this
@@ -95,7 +96,7 @@ FrameRendererOptions renderer_options(Antialiasing antialiasing, bool still) {
 
 std::string label_of(Antialiasing antialiasing, bool still, bool queued) {
   return std::string(to_string(antialiasing)) + (still ? "" : ", no still background") +
-         (queued ? "" : ", no writer thread");
+         (queued ? "" : ", no overlap");
 }
 
 void BM_RenderReadback(benchmark::State& state) {
@@ -136,13 +137,9 @@ void BM_RenderEncode(benchmark::State& state) {
     FfmpegEncoder encoder({video, kWidth, kHeight, 30, "ffmpeg"});
     for (int frame = 0; frame < kClipFrames; ++frame) {
       renderer.render(frame, image);
-      if (queued) {
-        encoder.submit(image);
-      } else {
-        // The writer thread's baseline: the next frame waits until this one is written.
-        encoder.write(image);
-        encoder.drain();
-      }
+      // The writer thread's baseline: the next frame waits until this one is written.
+      encoder.submit(image);
+      if (!queued) encoder.drain();
     }
     encoder.finish();
   }
