@@ -6,9 +6,10 @@
 // render+encode exceeds 30 frames/s.
 //
 // The renderer's two savings can be switched off (argument `still`: the
-// still background drawn once, 0 draws it every frame; `queued`: frames
-// queued for the encoder's writer thread, 0 waits until each frame is
-// converted and in ffmpeg's pipe before drawing the next), so each one's
+// still background drawn once, 0 draws it every frame), and one variant
+// switched on (`queued`: frames queued for the encoder's writer thread, so
+// that the next frame is drawn while the last is converted and written; the
+// default, 0, waits until each frame is in ffmpeg's pipe), so each one's
 // worth is measured in the same run as the defaults. cpu_ms_per_frame adds
 // the CPU time of every thread and of ffmpeg: on a loaded machine the
 // frames per second measure the share of the cores the run got, while this
@@ -96,7 +97,7 @@ FrameRendererOptions renderer_options(Antialiasing antialiasing, bool still) {
 
 std::string label_of(Antialiasing antialiasing, bool still, bool queued) {
   return std::string(to_string(antialiasing)) + (still ? "" : ", no still background") +
-         (queued ? "" : ", no overlap");
+         (queued ? ", frames queued" : "");
 }
 
 void BM_RenderReadback(benchmark::State& state) {
@@ -137,9 +138,8 @@ void BM_RenderEncode(benchmark::State& state) {
     FfmpegEncoder encoder({video, kWidth, kHeight, 30, "ffmpeg"});
     for (int frame = 0; frame < kClipFrames; ++frame) {
       renderer.render(frame, image);
-      // The writer thread's baseline: the next frame waits until this one is written.
       encoder.submit(image);
-      if (!queued) encoder.drain();
+      if (!queued) encoder.drain();  // as render_run_directory does
     }
     encoder.finish();
   }
@@ -149,10 +149,10 @@ void BM_RenderEncode(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderEncode)
-    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 1})
     ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 0})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 1})
     ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 0, 0})
-    ->Args({static_cast<int>(Antialiasing::kMultisample), 1, 1})
+    ->Args({static_cast<int>(Antialiasing::kMultisample), 1, 0})
     ->ArgNames({"antialiasing", "still", "queued"})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 

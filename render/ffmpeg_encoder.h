@@ -5,8 +5,8 @@
 // pipe keeps the project free of that). The video
 // appears under its final name only when ffmpeg has finished successfully.
 // A writer thread of the encoder's own converts each frame and feeds the
-// pipe, so that drawing the next frame overlaps with converting and writing
-// the last one (submit()).
+// pipe; the caller may draw the next frame meanwhile (submit()) or wait for
+// it (drain()).
 
 #include <condition_variable>
 #include <deque>
@@ -48,8 +48,7 @@ class FfmpegEncoder {
     Image copy = frame;
     submit(copy);
   }
-  // Waits until every submitted frame is in ffmpeg's pipe (benchmarks: the
-  // baseline without overlap). Throws like submit().
+  // Waits until every submitted frame is in ffmpeg's pipe. Throws like submit().
   void drain();
   // Closes the stream, waits for ffmpeg and moves the video into place.
   // Throws RenderError when ffmpeg fails.

@@ -89,8 +89,15 @@ RenderSummary render_run_directory(const std::filesystem::path& run_directory, c
       std::snprintf(name, sizeof name, "frame_%06zu.png", i);
       write_png(options.frames_dir / name, image);
     }
-    // The encoder's thread writes this frame while the next one is drawn.
-    if (encoder) encoder->submit(image);
+    // The encoder's thread converts and writes the frame; the next one is
+    // drawn once it is in ffmpeg's pipe. Drawing it meanwhile (frames queued)
+    // measured slower on two shared cores, and cost more CPU a frame
+    // (docs/performance.md): the cores, not the waits, are the limit, and
+    // ffmpeg encodes in its own threads meanwhile anyway.
+    if (encoder) {
+      encoder->submit(image);
+      encoder->drain();
+    }
     if (options.progress)
       progress.update(static_cast<double>(i + 1) / static_cast<double>(frames.size()),
                       frames_done(i + 1, frames.size(), rendering_start));
