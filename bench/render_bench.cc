@@ -104,7 +104,7 @@ void BM_RenderReadback(benchmark::State& state) {
   const Recording recording = ten_seconds();
   const auto antialiasing = static_cast<Antialiasing>(state.range(0));
   const bool still = state.range(1) != 0;
-  state.SetLabel(label_of(antialiasing, still, true));
+  state.SetLabel(label_of(antialiasing, still, false));
   FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   Image image;
   int frame = 0;
