@@ -43,11 +43,6 @@ class FfmpegEncoder {
   // when the image has the wrong size or ffmpeg stopped reading (with the end
   // of its error output).
   void submit(Image& frame);
-  // submit() of a copy.
-  void write(const Image& frame) {
-    Image copy = frame;
-    submit(copy);
-  }
   // Waits until every submitted frame is in ffmpeg's pipe. Throws like submit().
   void drain();
   // Closes the stream, waits for ffmpeg and moves the video into place.
