@@ -13,7 +13,9 @@ std::vector<LegendEntry> legend_entries(const Recording& recording) {
   const bool ball = meta.plant == PlantShape::kBall;
   std::vector<LegendEntry> entries;
   entries.push_back({Swatch::kDisc, to_rgb(palette::kPuck), ball ? "ball (simulated)" : "puck (simulated)"});
-  if (meta.ghost != "none") {
+  const bool ghost_drawn = std::any_of(recording.frames.begin(), recording.frames.end(),
+                                       [](const Frame& f) { return f.has_ghost(); });
+  if (meta.ghost != "none" && ghost_drawn) {
     // The ghost is translucent: it shows blended over the table.
     const Rgb ghost = to_rgb(over(palette::kGhost, palette::kTable, palette::kGhost.a));
     entries.push_back({Swatch::kDisc, ghost,

@@ -22,8 +22,8 @@ struct LegendEntry {
   std::string text;  // what it is
 };
 
-// The entries for a recording: no ghost entry without a ghost, one arm for
-// the ball, no reference entry without a reference.
+// The entries for a recording: no ghost entry without a ghost drawn in some
+// frame, one arm for the ball, no reference entry without a reference.
 std::vector<LegendEntry> legend_entries(const Recording& recording);
 
 // Where an entry goes: its swatch and its text's top-left corner.

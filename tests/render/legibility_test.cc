@@ -133,7 +133,7 @@ TEST(Legend, NamesEveryColourOfThePicture) {
   test::SyntheticRun ball;
   ball.plant = "ball";
   Recording b = recording_of(ball);
-  b.meta.ghost = "none";
+  for (Frame& f : b.frames) f.ghost_x_m = NAN;  // a ghost that lost its object at once
   b.reference_flight_s.clear();
   texts.clear();
   for (const LegendEntry& e : legend_entries(b)) texts.push_back(e.text);
