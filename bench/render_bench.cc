@@ -4,11 +4,22 @@
 // frame pays). Real time, not CPU time: ffmpeg works in another process.
 // A one-minute recording at 30 frames/s renders faster than real time when
 // render+encode exceeds 30 frames/s.
+//
+// The renderer's two savings can be switched off (argument `still`: the
+// still background drawn once, 0 draws it every frame), and one variant
+// switched on (`queued`: frames queued for the encoder's writer thread, so
+// that the next frame is drawn while the last is converted and written; the
+// default, 0, waits until each frame is in ffmpeg's pipe), so each one's
+// worth is measured in the same run as the defaults. cpu_ms_per_frame adds
+// the CPU time of every thread and of ffmpeg: on a loaded machine the
+// frames per second measure the share of the cores the run got, while this
+// stays what a frame costs (two idle cores give at most 2000 / it frames/s).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "render/ffmpeg_encoder.h"
@@ -54,6 +65,19 @@ Recording ten_seconds() {
   return r;
 }
 
+// CPU seconds used so far by this process (all its threads) and by its
+// finished children (ffmpeg): what a frame costs whatever else the machine runs.
+double cpu_seconds() {
+  double total = 0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage usage{};
+    getrusage(who, &usage);
+    for (const timeval& t : {usage.ru_utime, usage.ru_stime})
+      total += static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6;
+  }
+  return total;
+}
+
 void BM_BareClearReadback(benchmark::State& state) {
   GlRenderer renderer({kWidth, kHeight, Antialiasing::kNone}, ModelSet{});
   Image image;
@@ -65,11 +89,23 @@ void BM_BareClearReadback(benchmark::State& state) {
 }
 BENCHMARK(BM_BareClearReadback)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+FrameRendererOptions renderer_options(Antialiasing antialiasing, bool still) {
+  FrameRendererOptions options{kWidth, kHeight, "table", antialiasing, {}};
+  options.cache_still_items = still;
+  return options;
+}
+
+std::string label_of(Antialiasing antialiasing, bool still, bool queued) {
+  return std::string(to_string(antialiasing)) + (still ? "" : ", no still background") +
+         (queued ? ", frames queued" : "");
+}
+
 void BM_RenderReadback(benchmark::State& state) {
   const Recording recording = ten_seconds();
   const auto antialiasing = static_cast<Antialiasing>(state.range(0));
-  state.SetLabel(to_string(antialiasing));
-  FrameRenderer renderer(recording, {kWidth, kHeight, "table", antialiasing, {}});
+  const bool still = state.range(1) != 0;
+  state.SetLabel(label_of(antialiasing, still, false));
+  FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   Image image;
   int frame = 0;
   for (auto _ : state) {
@@ -80,36 +116,44 @@ void BM_RenderReadback(benchmark::State& state) {
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderReadback)
-    ->Arg(static_cast<int>(Antialiasing::kEdgeFilter))
-    ->Arg(static_cast<int>(Antialiasing::kMultisample))
-    ->Arg(static_cast<int>(Antialiasing::kNone))
-    ->ArgName("antialiasing")->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 0})
+    ->Args({static_cast<int>(Antialiasing::kMultisample), 1})
+    ->Args({static_cast<int>(Antialiasing::kNone), 1})
+    ->ArgNames({"antialiasing", "still"})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One iteration: a whole 150-frame clip, from starting ffmpeg to its finished MP4.
+// One iteration: a whole 150-frame clip, from starting ffmpeg to its finished
+// MP4, drawn and encoded as render_run_directory does.
 void BM_RenderEncode(benchmark::State& state) {
   constexpr int kClipFrames = 150;
   const Recording recording = ten_seconds();
   const auto antialiasing = static_cast<Antialiasing>(state.range(0));
-  state.SetLabel(to_string(antialiasing));
-  FrameRenderer renderer(recording, {kWidth, kHeight, "table", antialiasing, {}});
+  const bool still = state.range(1) != 0, queued = state.range(2) != 0;
+  state.SetLabel(label_of(antialiasing, still, queued));
+  FrameRenderer renderer(recording, renderer_options(antialiasing, still));
   const auto video = std::filesystem::temp_directory_path() / ("wiper-render-bench-" + std::to_string(::getpid()) + ".mp4");
   Image image;
+  const double cpu_start = cpu_seconds();
   for (auto _ : state) {
     FfmpegEncoder encoder({video, kWidth, kHeight, 30, "ffmpeg"});
     for (int frame = 0; frame < kClipFrames; ++frame) {
       renderer.render(frame, image);
-      encoder.write(image);
+      encoder.submit(image);
+      if (!queued) encoder.drain();  // as render_run_directory does
     }
     encoder.finish();
   }
+  const double frames = static_cast<double>(state.iterations() * kClipFrames);
+  state.counters["cpu_ms_per_frame"] = 1e3 * (cpu_seconds() - cpu_start) / frames;
   std::filesystem::remove(video);
-  state.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(state.iterations() * kClipFrames), benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderEncode)
-    ->Arg(static_cast<int>(Antialiasing::kEdgeFilter))
-    ->Arg(static_cast<int>(Antialiasing::kMultisample))
-    ->ArgName("antialiasing")
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 0})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 1, 1})
+    ->Args({static_cast<int>(Antialiasing::kEdgeFilter), 0, 0})
+    ->Args({static_cast<int>(Antialiasing::kMultisample), 1, 0})
+    ->ArgNames({"antialiasing", "still", "queued"})
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
