@@ -166,27 +166,6 @@ UnactuatedPeriodTwo unactuated_period_two(const WedgeModel& model, double Vn_rig
   return orbit;
 }
 
-UnactuatedPeriodTwo square_period_two(const WedgeModel& model, double energy, double Vr_abs) {
-  model.validate();
-  require_in_range("theta_deg", rad_to_deg(model.theta_rad), 45.0 - 1e-9, 45.0 + 1e-9,
-                   Bound::kClosed, Bound::kClosed, "deg");
-  require_positive("energy", energy, "J/kg");
-  const double Vn = std::sqrt(2.0 * energy);  // (6.32)
-  require_in_range("Vr_abs", Vr_abs, 0.0, Vn, Bound::kClosed, Bound::kOpen, "m/s");
-  const double g = model.g_mps2, e = model.restitution;
-  UnactuatedPeriodTwo orbit;
-  orbit.Vn_right = orbit.Vn_left = Vn;
-  // The short flight leaves the right edge toward the vertex (the sign of (6.41)).
-  orbit.Vr_right = -Vr_abs;
-  orbit.Vr_left = Vr_abs;
-  orbit.R = (2.0 * energy - Vr_abs * Vr_abs) / (2.0 * g);  // (6.33)
-  orbit.energy_right = orbit.energy_left = energy;
-  orbit.flight_right_s = (Vn - Vr_abs) / g;  // (6.34)
-  orbit.flight_left_s = (Vn + Vr_abs) / g;
-  orbit.edge_speed_right = orbit.edge_speed_left = sustaining_edge_speed(Vn, Vn, e);  // (6.35)
-  return orbit;
-}
-
 OrbitKinematics orbit_kinematics(const WedgeModel& model, OrbitLabel label, double omega_radps,
                                  double rho) {
   label.validate();

@@ -26,18 +26,16 @@ UnactuatedPeriodOne unactuated_period_one(const WedgeModel& model, double energy
 
 // (6.27)-(6.30) with (6.24): the period-two orbit through normal velocities
 // (Vn after a right impact, Vn after a left impact), theta != 45 deg.
-// (6.31)-(6.35) for the square wedge, parametrised by energy and |Vr|.
 struct UnactuatedPeriodTwo {
   double Vn_right = 0, Vn_left = 0;  // post-impact |V_n| after each edge
   double Vr_right = 0, Vr_left = 0;  // (6.27) / (6.21)
-  double R = 0;                      // (6.28) / (6.33)
+  double R = 0;                      // (6.28)
   double energy_right = 0, energy_left = 0;            // (6.29)
-  double flight_right_s = 0, flight_left_s = 0;        // (6.30) / (6.34)
+  double flight_right_s = 0, flight_left_s = 0;        // (6.30)
   double edge_speed_right = 0, edge_speed_left = 0;    // (6.24), intrinsic
 };
 UnactuatedPeriodTwo unactuated_period_two(const WedgeModel& model, double Vn_right,
                                           double Vn_left);
-UnactuatedPeriodTwo square_period_two(const WedgeModel& model, double energy, double Vr_abs);
 
 struct OrbitLabel {
   int n = 1;  // impacts on one edge are n periods apart (6.37)

@@ -41,13 +41,6 @@ std::optional<OrbitPoint> orbit_point(const scenario::Scenario& s) {
 
 bool is_orbit_axis(const std::string& key) { return key == kTheta || key == kRestitution || key == kAmplitude; }
 
-double axis_value(const OrbitPoint& p, const std::string& key) {
-  if (key == kTheta) return rad_to_deg(p.theta_rad);
-  if (key == kRestitution) return p.restitution;
-  if (key == kAmplitude) return rad_to_deg(p.amplitude_rad);
-  throw std::logic_error("not an orbit axis: " + key);
-}
-
 void set_axis_value(OrbitPoint& p, const std::string& key, double value) {
   if (key == kTheta) p.theta_rad = deg_to_rad(value);
   else if (key == kRestitution) p.restitution = value;

@@ -30,7 +30,6 @@ std::optional<OrbitPoint> orbit_point(const scenario::Scenario& scenario);
 // The axes a stability map can draw the analytic region along: the point's
 // coordinate a scenario key sets, in the key's unit (deg for angles).
 bool is_orbit_axis(const std::string& key);
-double axis_value(const OrbitPoint& point, const std::string& key);
 void set_axis_value(OrbitPoint& point, const std::string& key, double value);
 
 }  // namespace wiper::sweep
