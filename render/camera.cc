@@ -1,9 +1,9 @@
 #include "render/camera.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "core/parameter_error.h"
+#include "core/units.h"
 
 namespace wiper::render {
 
@@ -45,7 +45,7 @@ Eigen::Matrix4d perspective(double fov_y_rad, double aspect, double near, double
 
 // The ball moves in a vertical plane: it is drawn on an upright board.
 double drawn_incline(const RecordingGeometry& g, PlantShape plant) {
-  return plant == PlantShape::kBall ? std::numbers::pi / 2 : g.incline_rad;
+  return plant == PlantShape::kBall ? kPi / 2 : g.incline_rad;
 }
 
 }  // namespace
@@ -89,7 +89,7 @@ Camera make_camera(const std::string& name, const TableExtent& table, const Reco
     // climbs away to the left, so the slope reads as a slope, and the arms'
     // height shows.
     const Eigen::Vector3d direction = Eigen::Vector3d(1.0, -0.8, 0.45).normalized();
-    const double fov = 30.0 * std::numbers::pi / 180;
+    const double fov = 30.0 * kPi / 180;
     const double distance = 0.40 * extent / std::sin(fov / 2);
     camera.view = look_at(centre + direction * distance, centre, Eigen::Vector3d::UnitZ());
     camera.towards_light = Eigen::Vector3d(0.3, -0.45, 1.0).normalized();

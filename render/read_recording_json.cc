@@ -4,12 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "render/read_recording.h"
+#include "core/units.h"
 #include "render/recording_error.h"
 
 namespace wiper::render {
@@ -64,7 +64,7 @@ std::string text(const JsonSource& source, const Json& object, const std::string
 }
 
 RecordingGeometry read_geometry(const JsonSource& source, const Json& g) {
-  constexpr double kHalfPi = std::numbers::pi / 2;
+  constexpr double kHalfPi = kPi / 2;
   constexpr double kHuge = 1e3;  // metres: anything larger is not this machine
   RecordingGeometry out;
   out.theta_rad = number(source, g, "theta_rad", 0, kHalfPi, "rad", "theta_rad");

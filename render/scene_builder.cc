@@ -1,8 +1,9 @@
 #include "render/scene_builder.h"
 
+#include "core/units.h"
+
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace wiper::render {
 
@@ -59,7 +60,7 @@ void add_stand(Scene& scene, const TableExtent& g, double incline_rad) {
 }  // namespace
 
 double drawn_incline_rad(const RecordingMeta& meta) {
-  return meta.plant == PlantShape::kBall ? std::numbers::pi / 2 : meta.geometry.incline_rad;
+  return meta.plant == PlantShape::kBall ? kPi / 2 : meta.geometry.incline_rad;
 }
 
 double drawn_puck_radius_m(const RecordingGeometry& g) {

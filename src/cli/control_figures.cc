@@ -12,6 +12,7 @@
 #include "cli/analysis_report.h"
 #include "cli/exit_codes.h"
 #include "core/parameter_error.h"
+#include "core/units.h"
 #include "report/atomic_file.h"
 #include "report/csv_table.h"
 #include "report/gnuplot_figure.h"
@@ -102,7 +103,7 @@ Json figure_7_1(const FigureRequest& request, const std::filesystem::path& dir) 
   const figures::Figure71Comparison both = figures::run_figure_7_1_both({});
   report::CsvTable table({"variant", "k", "arm", "t_s", "flight_s", "reference_s"});
   Json report{{"command", "control figure"}};
-  report["parameters"] = {{"figure", "7.1"}, {"theta_deg", 40.0}, {"omega_radps", 1.1 * M_PI},
+  report["parameters"] = {{"figure", "7.1"}, {"theta_deg", 40.0}, {"omega_radps", 1.1 * kPi},
                           {"kappa_fb", 0.4}, {"e", 0.7}};
   write_figure_7_1_variant("quoted", both.quoted, table, report);
   write_figure_7_1_variant("gamma_dyn", both.gamma_dyn, table, report);

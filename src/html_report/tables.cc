@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "html_report/html.h"
 
 namespace wiper::html_report {
@@ -19,7 +20,7 @@ std::string figure_table(const std::vector<FigureRow>& rows) {
   std::vector<std::vector<std::string>> cells;
   for (const FigureRow& r : rows) {
     double difference = r.simulated - r.predicted;
-    if (r.is_angle) difference -= 2 * M_PI * std::ceil((difference - M_PI) / (2 * M_PI));
+    if (r.is_angle) difference -= 2 * kPi * std::ceil((difference - kPi) / (2 * kPi));
     const double relative = r.predicted != 0 && !r.is_angle ? difference / std::abs(r.predicted) : NAN;
     cells.push_back({text_cell(r.label), number_cell(r.simulated, r.simulated_key),
                      number_cell(r.spread, r.spread_key, 3), number_cell(r.predicted, r.predicted_key),

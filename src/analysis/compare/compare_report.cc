@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 
+#include "core/units.h"
 #include "report/atomic_file.h"
 #include "report/csv_table.h"
 #include "report/gnuplot_figure.h"
@@ -163,7 +164,7 @@ std::string compare_table(const CompareResult& r) {
     steady.add_row({"flight [s]", cell(s.flight_mean_s, 7), "", cell(s.predicted_flight_s, 7)});
     steady.add_row({"contact from pivot [m]", cell(s.edge[0].contact_mean_m, 5), cell(s.edge[1].contact_mean_m, 5), cell(s.predicted_contact_m, 5)});
     steady.add_row({"phase right [rad]", cell(s.edge[0].phase_mean_rad, 5), "", cell(s.predicted_phase_rad[0], 5)});
-    steady.add_row({"phase left [rad]", "", cell(s.edge[1].phase_mean_rad, 5), cell(std::fmod(s.predicted_phase_rad[1] + 8 * M_PI, 2 * M_PI), 5)});
+    steady.add_row({"phase left [rad]", "", cell(s.edge[1].phase_mean_rad, 5), cell(std::fmod(s.predicted_phase_rad[1] + 8 * kPi, 2 * kPi), 5)});
     steady.add_row({"Vr [m/s]", cell(s.edge[0].Vr_mean, 4), cell(s.edge[1].Vr_mean, 4), cell(s.predicted_Vr, 4)});
     steady.add_row({"Vn [m/s]", cell(s.edge[0].Vn_mean, 5), cell(s.edge[1].Vn_mean, 5), cell(s.predicted_Vn, 5)});
     steady.add_row({"R [m]", cell(s.edge[0].R_mean, 5), cell(s.edge[1].R_mean, 5), cell(s.predicted_R, 5)});
