@@ -65,7 +65,9 @@ reproduce() {
         --set motors.torque_limit_nm=20 --out "$dir/physics-e-believed-0.7"
       # 4 kg arms recoil: the realised e is 0.663, the estimate the observer needs.
       run "$scenarios/wiper_chapter7_closed_loop.yaml" --set plant.backend=physics --set plant.arm_mass_kg=4 \
-        --set motors.torque_limit_nm=20 --set controller.restitution_estimate=0.663 --out "$dir/physics-e-believed-0.663" ;;
+        --set motors.torque_limit_nm=20 --set controller.restitution_estimate=0.663 --out "$dir/physics-e-believed-0.663"
+      # The same, with the impacts heard by accelerometers on the arms, as in the lab.
+      run "$scenarios/wiper_chapter7_accelerometer.yaml" --out "$dir/physics-accelerometer" ;;
     acceleration)  # Chapter 4/7's hypothesis: positive impact acceleration in closed loop.
       for gamma in gamma_dyn 0 2.45 4.9 9.81; do
         for noise in 0 0.05; do

@@ -36,14 +36,14 @@ ArmCommand within_range(ArmCommand command, const PlantConstants& constants) {
 }  // namespace
 
 ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
-                                 sensors::ImpactSensor& sensor,
+                                 sensors::Sensor& sensor,
                                  const PlantConstants& controller_constants,
                                  const ClosedLoopOptions& options) {
   ClosedLoopResult result;
   const PlantConstants limits = plant.nominal_constants();
   const double t_start = plant.time_s();
   const double t_stop = t_start + options.duration_s;
-  std::vector<ImpactEvent> ready;
+  std::vector<sensors::Detection> ready;
   std::vector<TrueImpact> fresh;
   try {
     controller.reset(controller_constants, t_start);
@@ -53,9 +53,10 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
       if (t >= t_stop || static_cast<int>(result.true_impacts.size()) >= options.max_impacts) break;
       ready.clear();
       sensor.collect(t, ready);
-      for (const ImpactEvent& event : ready) {
-        controller.on_impact(event);
-        result.measured_impacts.push_back(event);
+      for (const sensors::Detection& detection : ready) {
+        controller.on_impact(detection.event);
+        result.measured_impacts.push_back(detection.event);
+        result.measured_reports.push_back(detection.true_impact);
       }
       ArmCommand command = controller.on_tick(plant.measure_arms());
       if (!is_finite(command, limits.arm_count)) {
@@ -70,10 +71,8 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
       fresh.clear();
       const PlantStatus status =
           plant.advance(t_start + static_cast<double>(tick + 1) * options.tick_s, command, fresh);
-      for (const TrueImpact& impact : fresh) {
-        sensor.observe(impact);
-        result.true_impacts.push_back(impact);
-      }
+      sensor.observe(plant.time_s(), fresh);
+      result.true_impacts.insert(result.true_impacts.end(), fresh.begin(), fresh.end());
       if (status == PlantStatus::kLost) {
         result.outcome = RunOutcome::kLost;
         result.reason = plant.lost_reason();

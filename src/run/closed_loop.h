@@ -10,7 +10,8 @@
 
 #include "controllers/controller.h"
 #include "core/plant.h"
-#include "sensors/impact_sensor.h"
+#include "sensors/impact_sensor.h"  // the contact-event sensor most callers pass
+#include "sensors/sensor.h"
 
 namespace wiper::run {
 
@@ -32,6 +33,9 @@ struct ClosedLoopResult {
   std::string reason;
   std::vector<TrueImpact> true_impacts;
   std::vector<ImpactEvent> measured_impacts;  // as delivered to the controller
+  // For the record: per measured impact, the index in true_impacts of the
+  // impact it reports, -1 for a spurious detection (sensors/sensor.h).
+  std::vector<int> measured_reports;
   int clamped_commands = 0;  // ticks where a command left the arms' range and was clamped
   double end_time_s = 0;
 };
@@ -39,7 +43,7 @@ struct ClosedLoopResult {
 // Runs until the options' limits or a fault; the controller is reset with
 // `controller_constants` (the estimates it is allowed to know).
 ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
-                                 sensors::ImpactSensor& sensor,
+                                 sensors::Sensor& sensor,
                                  const PlantConstants& controller_constants,
                                  const ClosedLoopOptions& options);
 

@@ -171,7 +171,10 @@ std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* 
   return std::make_unique<analytic::PlanarPlant>(config);
 }
 
-std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller* controller) {
+}  // namespace
+
+std::unique_ptr<physics::PhysicsPlant> build_wiper_physics_plant(const Scenario& s,
+                                                                 controllers::Controller* controller) {
   physics::PhysicsPlantConfig config;
   config.model = physics_model(s);
   const analytic::PlanarState start = planar_start(s);
@@ -183,6 +186,8 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller*
   config.arms = arms_start(s, config.t0_s, controller);
   return std::make_unique<physics::PhysicsPlant>(config);
 }
+
+namespace {
 
 std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Controller* controller) {
   if (s.initial.kind != InitialKind::kThrow)
@@ -254,18 +259,29 @@ physics::PhysicsModel physics_model(const Scenario& s) {
   return model;
 }
 
+const std::vector<PlantFactoryEntry>& plant_factories() {
+  // The builders that ignore the controller start from the initial state alone.
+  static const std::vector<PlantFactoryEntry> table = {
+      {PlantKind::kWiper, Backend::kPhysics,
+       [](const Scenario& s, controllers::Controller* c) -> std::unique_ptr<Plant> {
+         return build_wiper_physics_plant(s, c);
+       }},
+      {PlantKind::kWiper, Backend::kExactPlanar, &wiper_planar},
+      {PlantKind::kWiper, Backend::kMap,
+       [](const Scenario& s, controllers::Controller*) { return wiper_map(s); }},
+      {PlantKind::kSquareWedge, Backend::kPhysics, &square_wedge_physics},
+      {PlantKind::kSquareWedge, Backend::kExact,
+       [](const Scenario& s, controllers::Controller*) { return square_wedge(s); }},
+      {PlantKind::kBall, Backend::kPhysics, &ball_physics},
+      {PlantKind::kBall, Backend::kExact, [](const Scenario& s, controllers::Controller*) { return ball(s); }},
+      {PlantKind::kBall, Backend::kMap, [](const Scenario& s, controllers::Controller*) { return ball(s); }},
+  };
+  return table;
+}
+
 std::unique_ptr<Plant> build_plant(const Scenario& s, controllers::Controller* first_command_from) {
-  switch (s.plant.kind) {
-    case PlantKind::kBall:
-      return s.plant.backend == Backend::kPhysics ? ball_physics(s, first_command_from) : ball(s);
-    case PlantKind::kSquareWedge:
-      return s.plant.backend == Backend::kPhysics ? square_wedge_physics(s, first_command_from) : square_wedge(s);
-    case PlantKind::kWiper:
-      if (s.plant.backend == Backend::kPhysics) return wiper_physics(s, first_command_from);
-      if (s.plant.backend == Backend::kExactPlanar) return wiper_planar(s, first_command_from);
-      if (s.plant.backend == Backend::kMap) return wiper_map(s);
-      break;
-  }
+  for (const PlantFactoryEntry& entry : plant_factories())
+    if (entry.kind == s.plant.kind && entry.backend == s.plant.backend) return entry.build(s, first_command_from);
   throw ParameterError("plant.backend", to_string(s.plant.backend),
                        "a backend that runs for this plant (see docs/scenarios.md)");
 }

@@ -4,10 +4,12 @@
 
 #include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "controllers/controller.h"
 #include "core/plant.h"
 #include "physics/physics_model.h"
+#include "physics/physics_plant.h"
 #include "scenario/scenario.h"
 
 namespace wiper::runner {
@@ -32,5 +34,22 @@ physics::PhysicsModel physics_model(const scenario::Scenario& scenario);
 
 std::unique_ptr<Plant> build_plant(const scenario::Scenario& scenario,
                                    controllers::Controller* first_command_from = nullptr);
+
+// The builder of each (plant kind, backend) that runs: scenario/backends.h's
+// table lists the pairs a file may name and which of them run, and
+// tests/runner/plant_factories_test.cc checks that this table has a factory
+// for exactly those.
+using PlantFactory = std::unique_ptr<Plant> (*)(const scenario::Scenario&, controllers::Controller*);
+struct PlantFactoryEntry {
+  PlantKind kind;
+  scenario::Backend backend;
+  PlantFactory build;
+};
+const std::vector<PlantFactoryEntry>& plant_factories();
+
+// The Wiper physics plant as itself, for what listens to its steps (the
+// accelerometer, runner/sensed_plant.h); the table's (wiper, physics) entry.
+std::unique_ptr<physics::PhysicsPlant> build_wiper_physics_plant(const scenario::Scenario& scenario,
+                                                                 controllers::Controller* first_command_from);
 
 }  // namespace wiper::runner

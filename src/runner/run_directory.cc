@@ -26,13 +26,41 @@ bool wants(const scenario::Scenario& s, OutputItem item) {
 Json number_or_null(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
 Json pair_or_null(const double (&values)[2]) { return Json::array({number_or_null(values[0]), number_or_null(values[1])}); }
 
+// Which detection reports each true impact, and which true impact each
+// detection reports (sensors/sensor.h), as 1-based k; 0 for none.
+struct DetectionMatch {
+  std::vector<int> measured_of_true, true_of_measured;
+  int missed() const { return static_cast<int>(std::count(measured_of_true.begin(), measured_of_true.end(), 0)); }
+  int spurious() const { return static_cast<int>(std::count(true_of_measured.begin(), true_of_measured.end(), 0)); }
+};
+
+DetectionMatch match_detections(const run::ClosedLoopResult& result) {
+  DetectionMatch match;
+  match.measured_of_true.assign(result.true_impacts.size(), 0);
+  match.true_of_measured.assign(result.measured_impacts.size(), 0);
+  for (std::size_t j = 0; j < result.measured_reports.size() && j < result.measured_impacts.size(); ++j) {
+    const int reported = result.measured_reports[j];
+    if (reported < 0 || static_cast<std::size_t>(reported) >= result.true_impacts.size()) continue;
+    match.true_of_measured[j] = reported + 1;
+    int& first = match.measured_of_true[static_cast<std::size_t>(reported)];
+    if (first == 0) first = static_cast<int>(j + 1);
+  }
+  return match;
+}
+
+// A k, or nan for none.
+double k_or_nan(int k) { return k > 0 ? static_cast<double>(k) : NAN; }
+
 // One layout for every plant (docs/recording.md): the object's state where the
-// plant recorded it for this impact, nan where not (the maps, measured rows).
+// plant recorded it for this impact, nan where not (the maps, measured rows);
+// last, the k of the matching row of the other source.
 std::string impacts_csv(const ScenarioRun& run, bool true_rows, bool measured_rows) {
   report::CsvTable table({"source", "k", "t_s", "arm", "contact_position_m", "normal_velocity_before_mps",
                           "normal_velocity_after_mps", "arm_position", "arm_velocity", "x_m", "y_m", "vx_before_mps",
-                          "vy_before_mps", "spin_before_radps", "vx_after_mps", "vy_after_mps", "spin_after_radps"},
+                          "vy_before_mps", "spin_before_radps", "vx_after_mps", "vy_after_mps", "spin_after_radps",
+                          "matching_k"},
                          "nan");
+  const DetectionMatch match = match_detections(run.result);
   const auto add_states = [](report::CsvTable::Row& row, const ImpactStates* s) {
     const double unknown = NAN;
     row.add(s ? s->x_m : unknown).add(s ? s->y_m : unknown).add(s ? s->vx_before : unknown)
@@ -48,6 +76,7 @@ std::string impacts_csv(const ScenarioRun& run, bool true_rows, bool measured_ro
       row.add("true").add(static_cast<int>(k + 1)).add(i.t_s).add(i.arm).add(i.contact_position)
           .add(i.normal_velocity_before).add(i.normal_velocity_after).add(i.arm_position).add(i.arm_velocity);
       add_states(row, states[k]);
+      row.add(k_or_nan(match.measured_of_true[k]));
     }
   }
   int k = 0;
@@ -56,6 +85,7 @@ std::string impacts_csv(const ScenarioRun& run, bool true_rows, bool measured_ro
       report::CsvTable::Row& row = table.add_row();
       row.add("measured").add(++k).add(e.t_s).add(e.arm).add(NAN).add(NAN).add(NAN).add(NAN).add(NAN);
       add_states(row, nullptr);
+      row.add(k_or_nan(match.true_of_measured[static_cast<std::size_t>(k - 1)]));
     }
   return table.to_string();
 }
@@ -122,12 +152,15 @@ std::string reference_csv(const ScenarioRun& run) {
 
 Json summary_json(const ScenarioRun& run) {
   const SteadyState& st = run.steady;
+  const DetectionMatch match = match_detections(run.result);
   return Json{{"scenario", run.scenario.name},
               {"outcome", run.verdict},
               {"loop_outcome", run::to_string(run.result.outcome)},
               {"reason", run.result.reason},
               {"true_impacts", run.result.true_impacts.size()},
               {"measured_impacts", run.result.measured_impacts.size()},
+              {"missed_impacts", match.missed()},
+              {"false_detections", match.spurious()},
               {"end_time_s", run.result.end_time_s},
               {"clamped_commands", run.result.clamped_commands},
               {"steady_state",

@@ -7,8 +7,8 @@
 #include "controllers/registry.h"
 #include "runner/plant_builder.h"
 #include "runner/recording_plant.h"
+#include "runner/sensed_plant.h"
 #include "runner/steady_state.h"
-#include "sensors/impact_sensor.h"
 
 namespace wiper::runner {
 
@@ -40,9 +40,10 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   controllers::register_builtin_controllers(registry);
   std::unique_ptr<controllers::Controller> controller =
       registry.create(scenario::controller_spec(s), s.plant.kind);
-  std::unique_ptr<Plant> plant, shadow;
+  SensedPlant sensed;
+  std::unique_ptr<Plant> shadow;
   try {
-    plant = build_plant(s, controller.get());
+    sensed = build_sensed_plant(s, controller.get());
     if (options.record_frames) shadow = shadow_plant(s, *controller, out.ghost_kind);
   } catch (const ControllerStartFailure& failure) {
     out.result.outcome = run::RunOutcome::kControllerFault;
@@ -51,6 +52,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
     return out;
   }
 
+  Plant& plant = *sensed.plant;
   run::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;
   loop.duration_s = s.stop.duration_s.value_or(1e9);
@@ -62,7 +64,7 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   if (options.progress) {
     // A few hundred reports per run at most, whatever its length.
     auto last = std::make_shared<double>(-1.0);
-    const double t0 = plant->time_s();
+    const double t0 = plant.time_s();
     recording.progress = [&options, last, t0, loop](double t_s, std::size_t impacts) {
       const double by_time = fraction_of(t_s - t0, loop.duration_s);
       const double by_impacts = fraction_of(static_cast<double>(impacts), static_cast<double>(loop.max_impacts));
@@ -73,14 +75,13 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
       }
     };
   }
-  const double t_start = plant->time_s();
-  RecordingPlant recorder(*plant, recording);
-  sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
-  out.result = run::run_closed_loop(recorder, *controller, sensor, scenario::controller_constants(s), loop);
+  const double t_start = plant.time_s();
+  RecordingPlant recorder(sensed.loop_plant(), recording);
+  out.result = run::run_closed_loop(recorder, *controller, *sensed.sensor, scenario::controller_constants(s), loop);
   recorder.finish();
   out.frames = recorder.frames();
   out.ghost = recorder.ghost();
-  out.impact_states = recorded_impact_states(*plant);
+  out.impact_states = recorded_impact_states(plant);
   out.steady = steady_state(s, out.result.true_impacts, t_start);
   out.verdict = verdict(out.result, out.steady);
   if (options.progress) options.progress(1.0);

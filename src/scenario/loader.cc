@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "controllers/plugin_launch.h"
+#include "scenario/backends.h"
 #include "scenario/sections.h"
 
 namespace wiper::scenario {
@@ -29,16 +30,6 @@ std::string read_name(const MapReader& root, std::string fallback) {
     root.fail("name", "got '" + name + "'",
               "a name of letters, digits, '.', '_' and '-' (it names the output directory)");
   return name;
-}
-
-// The backends that run today (the analytic plants of analytic/plants.h).
-bool backend_available(PlantKind kind, Backend backend) {
-  switch (kind) {
-    case PlantKind::kWiper: return true;  // map, exact-planar and physics
-    case PlantKind::kSquareWedge: return backend == Backend::kExact || backend == Backend::kPhysics;
-    case PlantKind::kBall: return backend != Backend::kExactPlanar;
-  }
-  return false;
 }
 
 const Node* find_path(const Node& tree, std::initializer_list<const char*> keys) {
@@ -88,7 +79,7 @@ Scenario scenario_from_tree(const Node& tree, const std::string& default_name) {
       root.integer("seed", 0, std::numeric_limits<long long>::max(), 1));
   scenario.plant = read_plant(root);
   scenario.motors = read_motors(root, scenario.plant);
-  scenario.sensor = read_sensor(root, scenario.seed);
+  scenario.sensor = read_sensor(root, scenario.plant, scenario.seed);
   controllers::ControllerRegistry registry;
   controllers::register_builtin_controllers(registry);
   const controllers::ControllerInfo* info = nullptr;
@@ -103,12 +94,13 @@ Scenario scenario_from_tree(const Node& tree, const std::string& default_name) {
 
 void check_runnable(const Node& tree, const Scenario& scenario) {
   const PlantSpec& plant = scenario.plant;
-  if (!backend_available(plant.kind, plant.backend)) {
+  const BackendEntry* entry = find_backend(plant.kind, plant.backend);
+  if (!entry || !entry->runs) {
     const Node* backend = find_path(tree, {"plant", "backend"});
     throw ScenarioError(backend ? backend->where : tree.where, "plant.backend",
                         std::string(to_string(plant.backend)) + " is not available yet for the " +
                             to_string(plant.kind) + " plant",
-                        "a backend that runs now: map, exact-planar or physics (wiper), exact or physics (square-wedge), exact, map or physics (ball)");
+                        "a backend that runs now: " + runnable_backends_text());
   }
   if (scenario.controller.plugin_path.empty()) return;
   // Loading is the only way to know that a plugin works and takes its

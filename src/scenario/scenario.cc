@@ -26,14 +26,15 @@ const char* to_string(OutputItem item) {
   return "?";
 }
 
-namespace {
-
-bool same(const sensors::ImpactSensorModel& a, const sensors::ImpactSensorModel& b) {
-  return a.latency_s == b.latency_s && a.jitter_s == b.jitter_s &&
-         a.miss_probability == b.miss_probability && a.false_rate_hz == b.false_rate_hz &&
-         a.late_probability == b.late_probability && a.late_delay_s == b.late_delay_s &&
-         a.seed == b.seed;
+const char* to_string(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::kContact: return "contact";
+    case SensorKind::kAccelerometer: return "accelerometer";
+  }
+  return "?";
 }
+
+namespace {
 
 bool same(const controllers::ReferenceSchedule& a, const controllers::ReferenceSchedule& b) {
   if (a.segments().size() != b.segments().size()) return false;
@@ -51,7 +52,7 @@ bool same(const controllers::ReferenceSchedule& a, const controllers::ReferenceS
 
 bool operator==(const Scenario& a, const Scenario& b) {
   return a.name == b.name && a.description == b.description && a.plant == b.plant &&
-         a.motors == b.motors && same(a.sensor, b.sensor) && a.controller == b.controller &&
+         a.motors == b.motors && a.sensor == b.sensor && a.controller == b.controller &&
          same(a.reference, b.reference) && a.initial == b.initial && a.stop == b.stop &&
          a.seed == b.seed && a.output == b.output;
 }

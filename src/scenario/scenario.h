@@ -18,13 +18,14 @@
 #include "controllers/plugin_launch.h"
 #include "controllers/registry.h"
 #include "core/control_types.h"
+#include "sensors/accelerometer_sensor.h"
 #include "sensors/impact_sensor.h"
 
 namespace wiper::scenario {
 
 // How the plant is simulated.
 enum class Backend {
-  kPhysics,      // rigid-body physics of the robot (not available yet)
+  kPhysics,      // rigid-body physics of the robot (Bullet, docs/physics.md)
   kExactPlanar,  // Wiper's exact planar hybrid model (5.1)-(5.2)
   kExact,        // the exact event-driven ball (3.4)-(3.6); for the square wedge, one per edge
   kMap,          // the small-amplitude maps: B~ (6.60) for Wiper, B (6.3), the ball map
@@ -60,6 +61,22 @@ struct MotorSpec {
   double speed_limit_radps = 0;   // commanded rates are clamped to it
   double rotor_inertia_kgm2 = 0;  // reflected rotor inertia, added to the arm's
   bool operator==(const MotorSpec&) const = default;
+};
+
+// How impacts are detected (sensors/sensor.h). Each model's seed is the
+// sensor's seed (by default the scenario's).
+enum class SensorKind {
+  kContact,        // the plant's impact events, made late, missed or spurious (impact_sensor.h)
+  kAccelerometer,  // the arms' own motion, as the lab's accelerometers (accelerometer_sensor.h)
+};
+const char* to_string(SensorKind kind);
+
+struct SensorSpec {
+  SensorKind kind = SensorKind::kContact;
+  sensors::ImpactSensorModel contact;               // kind contact
+  sensors::AccelerometerSensorModel accelerometer;  // kind accelerometer
+  std::uint64_t seed() const { return kind == SensorKind::kContact ? contact.seed : accelerometer.seed; }
+  bool operator==(const SensorSpec&) const = default;
 };
 
 struct ControllerSetup {
@@ -116,7 +133,7 @@ struct Scenario {
   std::string name, description;
   PlantSpec plant;
   MotorSpec motors;
-  sensors::ImpactSensorModel sensor;  // its seed is the scenario's seed
+  SensorSpec sensor;
   ControllerSetup controller;
   controllers::ReferenceSchedule reference;  // empty unless the controller tracks one
   InitialCondition initial;

@@ -13,7 +13,8 @@ namespace wiper::scenario {
 
 PlantSpec read_plant(const MapReader& root);                                  // read_plant.cc
 MotorSpec read_motors(const MapReader& root, const PlantSpec& plant);         // read_plant.cc
-sensors::ImpactSensorModel read_sensor(const MapReader& root, std::uint64_t seed);  // read_plant.cc
+// The seed defaults to the scenario's; the plant decides whether an accelerometer can listen.
+SensorSpec read_sensor(const MapReader& root, const PlantSpec& plant, std::uint64_t seed);  // read_sensor.cc
 
 // `info` is set to the built-in's registration (nullptr for a plugin).
 ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,

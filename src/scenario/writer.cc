@@ -7,6 +7,7 @@
 
 #include "core/parameter_error.h"
 #include "core/units.h"
+#include "scenario/fields.h"
 
 namespace wiper::scenario {
 
@@ -43,57 +44,34 @@ void write_numbers(YAML::Emitter& out, const std::vector<double>& values) {
   out << YAML::EndSeq;
 }
 
+// A section's fields that apply, in the list's order (fields.h).
+template <class Spec, class Applies>
+void write_fields(YAML::Emitter& out, const std::vector<Field<Spec>>& fields, const Spec& spec,
+                  Applies applies) {
+  for (const Field<Spec>& field : fields)
+    if (applies(field)) out << Key << field.key << Value << field_text(field, spec);
+}
+
 void write_plant(YAML::Emitter& out, const PlantSpec& plant) {
-  const bool wiper = plant.kind == PlantKind::kWiper, ball = plant.kind == PlantKind::kBall;
   out << Key << "plant" << Value << YAML::BeginMap;
   out << Key << "kind" << Value << to_string(plant.kind);
   out << Key << "backend" << Value << to_string(plant.backend);
-  if (wiper) out << Key << "theta_deg" << Value << degrees_text(plant.theta_rad);
-  if (!ball) out << Key << "incline_deg" << Value << degrees_text(plant.incline_rad);
-  out << Key << "gravity_mps2" << Value << number(plant.gravity_mps2);
-  out << Key << "restitution" << Value << number(plant.restitution);
-  if (!ball) out << Key << "friction" << Value << number(plant.friction);
-  if (wiper) {
-    out << Key << "pivot_separation_m" << Value << number(plant.pivot_separation_m);
-    out << Key << "arm_length_m" << Value << number(plant.arm_length_m);
-  }
-  if (!ball) {
-    out << Key << "puck_radius_m" << Value << number(plant.puck_radius_m);
-    out << Key << "puck_mass_kg" << Value << number(plant.puck_mass_kg);
-  }
-  if (plant.backend == Backend::kPhysics) {
-    out << Key << "physics_mode" << Value << (plant.ideal_physics ? "ideal" : "full");
-    out << Key << "arm_mass_kg" << Value << number(plant.arm_mass_kg);
-    if (!ball) out << Key << "puck_thickness_m" << Value << number(plant.puck_thickness_m);
-  }
-  if (wiper) {
-    out << Key << "arm_min_deg" << Value << degrees_text(plant.arm_min);
-    out << Key << "arm_max_deg" << Value << degrees_text(plant.arm_max);
-  } else {
-    out << Key << "arm_min_m" << Value << number(plant.arm_min);
-    out << Key << "arm_max_m" << Value << number(plant.arm_max);
-  }
+  write_fields(out, plant_fields(), plant,
+               [&plant](const Field<PlantSpec>& field) { return plant_field_applies(field, plant); });
   out << YAML::EndMap;
 }
 
 void write_motors_and_sensor(YAML::Emitter& out, const Scenario& scenario) {
   if (scenario.plant.kind == PlantKind::kWiper) {
-    const MotorSpec& motors = scenario.motors;
     out << Key << "motors" << Value << YAML::BeginMap;
-    out << Key << "servo_gain_per_s" << Value << number(motors.servo_gain_per_s);
-    out << Key << "torque_limit_nm" << Value << number(motors.torque_limit_nm);
-    out << Key << "speed_limit_radps" << Value << number(motors.speed_limit_radps);
-    out << Key << "rotor_inertia_kgm2" << Value << number(motors.rotor_inertia_kgm2);
+    write_fields(out, motor_fields(), scenario.motors, [](const Field<MotorSpec>&) { return true; });
     out << YAML::EndMap;
   }
-  const sensors::ImpactSensorModel& sensor = scenario.sensor;
+  const SensorSpec& sensor = scenario.sensor;
   out << Key << "sensor" << Value << YAML::BeginMap;
-  out << Key << "latency_s" << Value << number(sensor.latency_s);
-  out << Key << "jitter_s" << Value << number(sensor.jitter_s);
-  out << Key << "miss_probability" << Value << number(sensor.miss_probability);
-  out << Key << "false_rate_hz" << Value << number(sensor.false_rate_hz);
-  out << Key << "late_probability" << Value << number(sensor.late_probability);
-  out << Key << "late_delay_s" << Value << number(sensor.late_delay_s);
+  write_fields(out, sensor_fields(), sensor,
+               [&sensor](const Field<SensorSpec>& field) { return sensor_field_applies(field, sensor); });
+  out << Key << "seed" << Value << sensor.seed();
   out << YAML::EndMap;
 }
 

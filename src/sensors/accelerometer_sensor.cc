@@ -21,6 +21,8 @@ void AccelerometerSensorModel::validate() const {
                    Bound::kClosed);
   require_in_range("accelerometer.false_rate_hz", false_rate_hz, 0.0, inf, Bound::kClosed,
                    Bound::kOpen, "Hz");
+  require_in_range("accelerometer.noise_radps2", noise_radps2, 0.0, inf, Bound::kClosed, Bound::kOpen,
+                   "rad/s^2");
 }
 
 double impact_threshold_radps2(const SmallestImpact& impact) {
@@ -36,8 +38,11 @@ double impact_threshold_radps2(const SmallestImpact& impact) {
   return 0.5 * rate_jump / impact.step_s;
 }
 
-AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count)
-    : model_(model), random_(model.seed),
+AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count,
+                                         ArmMotionFeed* feed)
+    : model_(model), arm_count_(arm_count), feed_(feed), random_(model.seed),
+      // Any fixed offset gives a stream independent of the detections' draws.
+      noise_random_(model.seed ^ 0x9e3779b97f4a7c15ULL),
       false_detections_(model.false_rate_hz, arm_count, random_) {
   model_.validate();
   if (arm_count < 1 || arm_count > kMaxArms)
@@ -63,11 +68,18 @@ void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps,
   f.has_rate = true;
   f.rate_t_s = t_s;
   f.rate = rate_radps;
-  if (differentiable) test_residual(t_s, arm, (rate_radps - previous) / dt - drive_acceleration_radps2);
+  if (differentiable)
+    test_residual(t_s, arm, (rate_radps - previous) / dt + noise() - drive_acceleration_radps2);
 }
 
-void AccelerometerSensor::sample_acceleration(double t_s, int arm, double acceleration_radps2) {
+double AccelerometerSensor::noise() {
+  if (model_.noise_radps2 <= 0.0) return 0.0;
+  return model_.noise_radps2 * (2.0 * noise_random_.uniform() - 1.0);
+}
+
+void AccelerometerSensor::sample_acceleration(double t_s, int arm, double measured_radps2) {
   ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
+  const double acceleration_radps2 = measured_radps2 + noise();
   if (!f.has_acceleration) {
     // Start the low-pass on the first value: a filter started at zero would
     // see the commanded acceleration as a step and fire at once.
@@ -97,16 +109,49 @@ void AccelerometerSensor::test_residual(double t_s, int arm, double residual_rad
   }
 }
 
+// The earliest unreported true impact on `arm` in the window before t_s,
+// searched from the newest back (the truths are in time order).
+int AccelerometerSensor::attribute(double t_s, int arm) {
+  int found = -1;
+  for (std::size_t i = truths_.size(); i-- > 0;) {
+    const Truth& truth = truths_[i];
+    const double after = t_s - truth.t_s;
+    if (after > kAttributionWindow_s) break;
+    if (!truth.reported && truth.arm == arm && after >= 0) found = static_cast<int>(i);
+  }
+  if (found >= 0) truths_[static_cast<std::size_t>(found)].reported = true;
+  return found;
+}
+
 void AccelerometerSensor::detect(double t_s, int arm) {
+  const int reports = attribute(t_s, arm);
   const double miss = random_.uniform(), jitter = random_.uniform();
   if (miss < model_.miss_probability) return;
   const double at = t_s + model_.latency_s + model_.jitter_s * jitter;
-  queue_.push({at, arm});
+  queue_.push({{at, arm}, reports});
+}
+
+void AccelerometerSensor::observe(double, const std::vector<TrueImpact>& impacts) {
+  for (const TrueImpact& impact : impacts) truths_.push_back({impact.t_s, impact.arm, false});
+  if (!feed_) return;
+  samples_.clear();
+  feed_->take(samples_);
+  for (const ArmMotionSample& sample : samples_)
+    for (int i = 0; i < arm_count_; ++i) {
+      const auto arm = static_cast<std::size_t>(i);
+      sample_rate(sample.t_s, i, sample.rate_radps[arm], sample.drive_acceleration_radps2[arm]);
+    }
+}
+
+void AccelerometerSensor::collect(double t_s, std::vector<Detection>& ready) {
+  false_detections_.emit_until(t_s, random_, queue_);
+  queue_.take_ready(t_s, ready);
 }
 
 void AccelerometerSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
-  false_detections_.emit_until(t_s, random_, queue_);
-  queue_.take_ready(t_s, ready);
+  std::vector<Detection> detections;
+  collect(t_s, detections);
+  append_events(detections, ready);
 }
 
 }  // namespace wiper::sensors

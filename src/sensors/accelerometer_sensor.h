@@ -21,7 +21,14 @@
 //     the servo's own corrections then pass it, and the threshold must stay
 //     above them (the default 60 rad/s^2 hears impacts above about 0.5 m/s).
 //
-//   inputs   sample_rate(t, arm, rate[, drive]) per arm per physics step
+// As a Sensor (sensor.h), it is given an ArmMotionFeed and reads the samples
+// of each advance from it in observe(); the true impacts it is shown there only
+// name, for the record, the impact each crossing reports (the first one on
+// that arm at most kAttributionWindow_s before it, not yet reported): they
+// never change what it detects.
+//
+//   inputs   sample_rate(t, arm, rate[, drive]) per arm per physics step, or
+//            a feed read in observe()
 //   outputs  collect(t, ready): ImpactEvents time-stamped at the detecting
 //            sample plus latency and jitter, in time order
 
@@ -31,6 +38,7 @@
 
 #include "core/control_types.h"
 #include "sensors/detections.h"
+#include "sensors/sensor.h"
 
 namespace wiper::sensors {
 
@@ -62,13 +70,26 @@ struct AccelerometerSensorModel {
   double jitter_s = 0;                      // plus a uniform draw in [0, jitter]
   double miss_probability = 0;              // a crossing goes unreported
   double false_rate_hz = 0;                 // spurious detections (Poisson), on a random arm
+  // The accelerometer's own noise: a uniform draw in [-noise, noise] added to
+  // each measured acceleration (from a stream of its own, so that a noiseless
+  // sensor draws exactly as before).
+  double noise_radps2 = 0;
   std::uint64_t seed = 1;
   void validate() const;  // threshold > 0, times >= 0, probability in [0, 1] (ParameterError)
+  bool operator==(const AccelerometerSensorModel&) const = default;
 };
 
-class AccelerometerSensor {
+class AccelerometerSensor final : public Sensor {
  public:
-  AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count);
+  // The kick shows in the step after the one that holds the impact: a
+  // crossing up to this long after a true impact on its arm reports it.
+  static constexpr double kAttributionWindow_s = 5e-3;
+
+  // `feed` (not owned; may be null) is read in observe().
+  AccelerometerSensor(const AccelerometerSensorModel& model, int arm_count, ArmMotionFeed* feed = nullptr);
+  // Notes the true impacts (for the record), then samples what the feed has.
+  void observe(double t_s, const std::vector<TrueImpact>& impacts) override;
+  void collect(double t_s, std::vector<Detection>& ready) override;
   // The arm's intrinsic rate at t_s (strictly after its previous sample); the
   // acceleration is the difference quotient with the previous sample.
   void sample_rate(double t_s, int arm, double rate_radps);
@@ -95,14 +116,25 @@ class AccelerometerSensor {
     double refractory_until_s = -1e300;
     double peak = 0;
   };
+  struct Truth {
+    double t_s = 0;
+    int arm = 0;
+    bool reported = false;  // a crossing has been attributed to it
+  };
   AccelerometerSensorModel model_;
+  int arm_count_;
+  ArmMotionFeed* feed_;
   std::array<ArmFilter, kMaxArms> arms_{};
-  SensorRandom random_;
+  std::vector<Truth> truths_;
+  std::vector<ArmMotionSample> samples_;
+  SensorRandom random_, noise_random_;
   FalseDetections false_detections_;
   DetectionQueue queue_;
   int crossings_ = 0;
   void detect(double t_s, int arm);
   void test_residual(double t_s, int arm, double residual_radps2);
+  double noise();
+  int attribute(double t_s, int arm);
 };
 
 }  // namespace wiper::sensors

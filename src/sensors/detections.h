@@ -2,7 +2,8 @@
 // What every sensor model shares: a seeded uniform draw in [0, 1) that is the
 // same double for the same seed on every platform, the spurious detections of
 // a Poisson process on a random arm, and the queue of detections waiting for
-// their report time.
+// their report time (sensor.h's Detection: the event and the true impact it
+// reports).
 
 #include <cstdint>
 #include <limits>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/control_types.h"
+#include "sensors/sensor.h"
 
 namespace wiper::sensors {
 
@@ -26,13 +28,16 @@ class SensorRandom {
 // Detections ordered by the time they become available to a controller.
 class DetectionQueue {
  public:
-  void push(const ImpactEvent& event) { pending_.push_back(event); }
+  void push(const Detection& detection) { pending_.push_back(detection); }
   // Moves the detections available by t_s to `ready`, in time order.
-  void take_ready(double t_s, std::vector<ImpactEvent>& ready);
+  void take_ready(double t_s, std::vector<Detection>& ready);
 
  private:
-  std::vector<ImpactEvent> pending_;  // each stamped with its report time
+  std::vector<Detection> pending_;  // each stamped with its report time
 };
+
+// The events alone, for callers that keep no record of the truth.
+void append_events(const std::vector<Detection>& detections, std::vector<ImpactEvent>& events);
 
 class FalseDetections {
  public:

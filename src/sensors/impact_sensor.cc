@@ -22,19 +22,30 @@ ImpactSensor::ImpactSensor(const ImpactSensorModel& model, int arm_count)
   model_.validate();
 }
 
+void ImpactSensor::observe(double, const std::vector<TrueImpact>& impacts) {
+  for (const TrueImpact& impact : impacts) observe(impact);
+}
+
 void ImpactSensor::observe(const TrueImpact& impact) {
+  const int index = observed_++;
   const double miss = random_.uniform(), jitter = random_.uniform(), late = random_.uniform();
   if (miss < model_.miss_probability) return;
   double delay = model_.latency_s + model_.jitter_s * jitter;
   if (late < model_.late_probability) delay += model_.late_delay_s;
   // The sensor time-stamps the detection, not the impact: a late detection
   // carries a late time, as an accelerometer's threshold crossing does.
-  queue_.push({impact.t_s + delay, impact.arm});
+  queue_.push({{impact.t_s + delay, impact.arm}, index});
+}
+
+void ImpactSensor::collect(double t_s, std::vector<Detection>& ready) {
+  false_detections_.emit_until(t_s, random_, queue_);
+  queue_.take_ready(t_s, ready);
 }
 
 void ImpactSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
-  false_detections_.emit_until(t_s, random_, queue_);
-  queue_.take_ready(t_s, ready);
+  std::vector<Detection> detections;
+  collect(t_s, detections);
+  append_events(detections, ready);
 }
 
 }  // namespace wiper::sensors

@@ -30,7 +30,7 @@ inline std::unique_ptr<controllers::Controller> builtin_controller(const scenari
 // The loop as runner/scenario_run.cc runs it, without recording.
 inline run::ClosedLoopResult run_loop(const scenario::Scenario& s, controllers::Controller& controller) {
   const std::unique_ptr<Plant> plant = runner::build_plant(s, &controller);
-  sensors::ImpactSensor sensor(s.sensor, plant->nominal_constants().arm_count);
+  sensors::ImpactSensor sensor(s.sensor.contact, plant->nominal_constants().arm_count);
   run::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;
   loop.duration_s = s.stop.duration_s.value_or(1e9);

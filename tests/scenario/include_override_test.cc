@@ -31,7 +31,7 @@ TEST(ScenarioInclude, TheIncludingFileOverridesItsBaseKeyByKey) {
   const Scenario child = load_scenario(kDir / "include/child.yaml");
   EXPECT_EQ(child.plant.restitution, 0.6);                      // overridden
   EXPECT_EQ(child.plant.theta_rad, deg_to_rad(40.0));           // from the base
-  EXPECT_EQ(child.sensor.latency_s, 0.002);                     // a whole section from the base
+  EXPECT_EQ(child.sensor.contact.latency_s, 0.002);                     // a whole section from the base
   EXPECT_EQ(child.controller.parameters.at("amplitude_deg"), "10");
   EXPECT_EQ(child.controller.parameters.at("omega_radps"), "3.4557519189487724");
   EXPECT_EQ(child.controller.restitution_estimate, 0.6);        // follows the merged true e

@@ -44,7 +44,7 @@ TEST(ScenarioLoader, WiperPeriodOneHasItsValuesInSiAndRadians) {
   const Scenario s = load("valid/wiper_period_one.yaml");
   EXPECT_EQ(s.name, "wiper-period-one");
   EXPECT_EQ(s.seed, 7u);
-  EXPECT_EQ(s.sensor.seed, 7u);
+  EXPECT_EQ(s.sensor.seed(), 7u);
   EXPECT_EQ(s.plant.kind, PlantKind::kWiper);
   EXPECT_EQ(s.plant.backend, Backend::kMap);
   EXPECT_EQ(s.plant.theta_rad, deg_to_rad(40.0));
@@ -76,7 +76,7 @@ TEST(ScenarioLoader, EstimatesReferencesAndSensorsAreTyped) {
   EXPECT_EQ(controller_constants(mirror).restitution, 0.65);
   ASSERT_EQ(mirror.reference.segments().size(), 3u);
   EXPECT_EQ(mirror.reference.segments()[1].from_impact, 50);
-  EXPECT_EQ(mirror.sensor.latency_s, 0.002);
+  EXPECT_EQ(mirror.sensor.contact.latency_s, 0.002);
   EXPECT_EQ(mirror.initial.position_m, (std::vector<double>{0.05, 0.8}));
   EXPECT_EQ(mirror.name, "wiper_mirror_figure_7_1");  // the file's stem
 
@@ -98,7 +98,7 @@ TEST(ScenarioLoader, EstimatesReferencesAndSensorsAreTyped) {
 TEST(ScenarioLoader, EveryValidScenarioRoundTripsThroughItsResolvedYaml) {
   for (const char* file : {"valid/wiper_period_one.yaml", "valid/wiper_mirror_figure_7_1.yaml",
                            "valid/ball_deadbeat.yaml", "valid/square_wedge_phase.yaml",
-                           "valid/wiper_physics.yaml", "include/child.yaml",
+                           "valid/wiper_physics.yaml", "valid/wiper_accelerometer.yaml", "include/child.yaml",
                            "include/nested/grandchild.yaml"}) {
     SCOPED_TRACE(file);
     const Scenario first = load(file);
@@ -106,6 +106,23 @@ TEST(ScenarioLoader, EveryValidScenarioRoundTripsThroughItsResolvedYaml) {
     EXPECT_TRUE(first == second);
     EXPECT_EQ(to_yaml(first), to_yaml(second));
   }
+}
+
+TEST(ScenarioLoader, TheAccelerometerHasItsOwnKeysAndSeed) {
+  const Scenario s = load("valid/wiper_accelerometer.yaml");
+  EXPECT_EQ(s.sensor.kind, SensorKind::kAccelerometer);
+  EXPECT_EQ(s.sensor.accelerometer.threshold_radps2, 0.4);
+  EXPECT_EQ(s.sensor.accelerometer.noise_radps2, 0.05);
+  EXPECT_EQ(s.sensor.accelerometer.latency_s, 0.001);
+  EXPECT_EQ(s.sensor.accelerometer.miss_probability, 0.02);
+  EXPECT_EQ(s.sensor.accelerometer.refractory_s, 0.1);  // the default
+  EXPECT_EQ(s.sensor.seed(), 11u);
+  EXPECT_EQ(s.seed, 3u);
+  // The contact sensor's seed is the scenario's unless given.
+  const Scenario contact = load("valid/wiper_physics.yaml", {"seed=5"});
+  EXPECT_EQ(contact.sensor.kind, SensorKind::kContact);
+  EXPECT_EQ(contact.sensor.seed(), 5u);
+  EXPECT_NE(to_yaml(s).find("kind: accelerometer"), std::string::npos);
 }
 
 TEST(ScenarioLoader, RoundTripKeepsOddAnglesAndOverriddenValuesBitForBit) {

@@ -115,6 +115,9 @@ CompareSetup compare_setup(const Scenario& s) {
   if (s.plant.kind != PlantKind::kWiper || s.plant.backend != scenario::Backend::kPhysics)
     throw ParameterError("plant.backend", std::string(to_string(s.plant.backend)) + " (" + to_string(s.plant.kind) + ")",
                          "physics, for the wiper plant", "compare runs the physics plant against the analytic models");
+  if (s.sensor.kind != scenario::SensorKind::kContact)
+    throw ParameterError("sensor.kind", to_string(s.sensor.kind), "contact",
+                         "compare drives both plants with the same contact-event sensor");
   CompareSetup setup;
   setup.name = s.name;
   setup.plant.model = runner::physics_model(s);
@@ -123,7 +126,7 @@ CompareSetup compare_setup(const Scenario& s) {
   setup.plant.arm_max_rad = s.plant.arm_max;
   setup.controller = scenario::controller_spec(s);
   setup.controller_constants = scenario::controller_constants(s);
-  setup.sensor = s.sensor;
+  setup.sensor = s.sensor.contact;
   setup.loop.tick_s = s.controller.tick_s;
   setup.loop.duration_s = s.stop.duration_s.value_or(1e9);
   setup.loop.max_impacts = static_cast<int>(s.stop.impacts.value_or(1000000000LL));

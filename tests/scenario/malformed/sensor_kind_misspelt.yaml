@@ -1,0 +1,3 @@
+include: bases/good_wiper.yaml
+sensor:
+  kind: accelerometre
