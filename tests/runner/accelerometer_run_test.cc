@@ -54,7 +54,7 @@ TEST(AccelerometerRun, TheTapLeavesThePhysicsAsItIsAndHearsEveryImpact) {
   EXPECT_EQ(summary["missed_impacts"], 1);  // the last
 }
 
-TEST(AccelerometerRun, ItsMissesAndNoiseComeFromItsSeed) {
+TEST(AccelerometerRun, ItsMissesComeFromItsSeed) {
   const ScenarioRun a = run({"sensor.kind=accelerometer", "sensor.miss_probability=0.3", "sensor.seed=4"});
   const ScenarioRun b = run({"sensor.kind=accelerometer", "sensor.miss_probability=0.3", "sensor.seed=4"});
   const ScenarioRun c = run({"sensor.kind=accelerometer", "sensor.miss_probability=0.3", "sensor.seed=5"});

@@ -89,7 +89,7 @@ void expect_wiper_states(const Written& w, size_t min_impacts) {
   EXPECT_EQ(header,
             "source,k,t_s,arm,contact_position_m,normal_velocity_before_mps,normal_velocity_after_mps,arm_position,"
             "arm_velocity,x_m,y_m,vx_before_mps,vy_before_mps,spin_before_radps,vx_after_mps,vy_after_mps,"
-            "spin_after_radps");
+            "spin_after_radps,matching_k");
   ASSERT_GE(w.true_rows.size(), min_impacts);
   EXPECT_FALSE(w.measured_rows.empty());
   for (size_t row : w.measured_rows)

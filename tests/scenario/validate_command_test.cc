@@ -73,8 +73,8 @@ TEST(ValidateCommand, SetAndRunnableApplyToEveryFile) {
   EXPECT_EQ(misspelt.out,
             "--set plant.restitutoin=0.5: plant.restitutoin: unknown key; expected one of: kind, backend, "
             "theta_deg, incline_deg, gravity_mps2, restitution, friction, pivot_separation_m, "
-            "arm_length_m, puck_radius_m, puck_mass_kg, arm_min_deg, arm_max_deg, arm_min_m, "
-            "arm_max_m, physics_mode, arm_mass_kg, puck_thickness_m; did you mean restitution?\n");
+            "arm_length_m, puck_radius_m, puck_mass_kg, physics_mode, arm_mass_kg, puck_thickness_m, "
+            "arm_min_deg, arm_max_deg, arm_min_m, arm_max_m; did you mean restitution?\n");
 }
 
 TEST(ValidateCommand, JsonNamesEveryPartOfTheError) {
