@@ -68,7 +68,8 @@ def report(run_dir):
     delays = [float(r["t_s"]) - t[int(float(r["matching_k"]))] for r in matched]
     print("  detections %d: false %d%s; true impacts %d: missed %d%s%s" % (
         len(measured), false,
-        " (at t = " + ", ".join("%.4f s" % float(r["t_s"]) for r in measured if r.get("matching_k", "nan") == "nan") + ")" if false else "",
+        " (at t = " + ", ".join("%.4f s" % float(r["t_s"]) for r in measured
+                                if r.get("matching_k", "nan") == "nan") + ")" if false else "",
         len(true), len(missed), " (k = " + ", ".join(map(str, missed)) + ")" if missed else "",
         "; the last, which ends the run, unreported" if last_k in unreported else ""))
     if delays:

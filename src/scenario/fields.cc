@@ -149,7 +149,9 @@ std::vector<Field<MotorSpec>> make_motor_fields() {
 }
 
 // A key both sensors have, each in its own model.
-template <double sensors::ImpactSensorModel::*kContactMember, double sensors::AccelerometerSensorModel::*kAccelerometerMember>
+using Contact = sensors::ImpactSensorModel;
+using Accelerometer = sensors::AccelerometerSensorModel;
+template <double Contact::*kContactMember, double Accelerometer::*kAccelerometerMember>
 double& shared(SensorSpec& s) {
   return s.kind == SensorKind::kContact ? s.contact.*kContactMember : s.accelerometer.*kAccelerometerMember;
 }
@@ -172,14 +174,17 @@ std::vector<Field<SensorSpec>> make_sensor_fields() {
       "arms' motion (wiper, physics backend, full mode only)";
   fields.push_back(kind);
   fields.push_back(number<SensorSpec>("latency_s", {0, 1, kClosed, kClosed, "s"}, 0.0, kBothSensors,
-                                      &shared<&sensors::ImpactSensorModel::latency_s, &sensors::AccelerometerSensorModel::latency_s>, "every detection is this late"));
+                                      &shared<&Contact::latency_s, &Accelerometer::latency_s>,
+                                      "every detection is this late"));
   fields.push_back(number<SensorSpec>("jitter_s", {0, 1, kClosed, kClosed, "s"}, 0.0, kBothSensors,
-                                      &shared<&sensors::ImpactSensorModel::jitter_s, &sensors::AccelerometerSensorModel::jitter_s>, "plus a uniform draw in [0, jitter]"));
-  fields.push_back(number<SensorSpec>("miss_probability", {0, 1, kClosed, kClosed, ""}, 0.0, kBothSensors,
-                                      &shared<&sensors::ImpactSensorModel::miss_probability, &sensors::AccelerometerSensorModel::miss_probability>,
-                                      "a true impact (contact) or a threshold crossing (accelerometer) goes unreported"));
+                                      &shared<&Contact::jitter_s, &Accelerometer::jitter_s>,
+                                      "plus a uniform draw in [0, jitter]"));
+  fields.push_back(number<SensorSpec>(
+      "miss_probability", {0, 1, kClosed, kClosed, ""}, 0.0, kBothSensors,
+      &shared<&Contact::miss_probability, &Accelerometer::miss_probability>,
+      "a true impact (contact) or a threshold crossing (accelerometer) goes unreported"));
   fields.push_back(number<SensorSpec>("false_rate_hz", {0, 1000, kClosed, kClosed, "Hz"}, 0.0, kBothSensors,
-                                      &shared<&sensors::ImpactSensorModel::false_rate_hz, &sensors::AccelerometerSensorModel::false_rate_hz>,
+                                      &shared<&Contact::false_rate_hz, &Accelerometer::false_rate_hz>,
                                       "spurious detections (Poisson), on a random arm"));
   fields.push_back(number<SensorSpec>(
       "late_probability", {0, 1, kClosed, kClosed, ""}, 0.0, kContact,

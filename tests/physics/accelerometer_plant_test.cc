@@ -1,9 +1,10 @@
 // The accelerometer-like impact sensor (sensors/accelerometer_sensor.h) on the
 // full-mode Bullet plant: finite-mass arms on velocity servos, the registry's
 // "sinusoidal" controller (6.62) at A = 9 deg, omega = 1.1 pi rad/s, the arms'
-// rates tapped every physics step (physics/arm_step_tap.h). run_closed_loop
-// takes the concrete ImpactSensor, so the loop is driven here by hand in the
-// same order: collect, on_impact, on_tick, advance, feed the sensor. The
+// rates tapped every physics step (physics/arm_step_tap.h). The loop is
+// driven here by hand, in run_closed_loop's order (collect, on_impact,
+// on_tick, advance, feed the sensor), to feed the sensor the tap's samples
+// directly; scenarios do the same through runner/sensed_plant.h. The
 // sensor gets each arm's drive acceleration (what its torque servo and weight
 // alone did), so it listens to the contacts' kick alone, with the threshold
 // derived from the slowest impact of interest (0.05 m/s at 0.3 m).
