@@ -64,14 +64,14 @@ constexpr RunOutcome kSensor = RunOutcome::kSensorFault;
 }  // namespace
 
 ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controller,
-                                 sensors::ImpactSensor& sensor,
+                                 sensors::Sensor& sensor,
                                  const PlantConstants& controller_constants,
                                  const ClosedLoopOptions& options) {
   ClosedLoopResult result;
   const PlantConstants limits = plant.nominal_constants();
   const double t_start = plant.time_s();
   const double t_stop = t_start + options.duration_s;
-  std::vector<ImpactEvent> ready;
+  std::vector<sensors::Detection> ready;
   std::vector<TrueImpact> fresh;
   try {
     blame(kController, "controller", [&] { controller.reset(controller_constants, t_start); });
@@ -81,9 +81,10 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
       if (t >= t_stop || static_cast<int>(result.true_impacts.size()) >= options.max_impacts) break;
       ready.clear();
       blame(kSensor, "sensor", [&] { sensor.collect(t, ready); });
-      for (const ImpactEvent& event : ready) {
-        blame(kController, "controller", [&] { controller.on_impact(event); });
-        result.measured_impacts.push_back(event);
+      for (const sensors::Detection& detection : ready) {
+        blame(kController, "controller", [&] { controller.on_impact(detection.event); });
+        result.measured_impacts.push_back(detection.event);
+        result.measured_reports.push_back(detection.true_impact);
       }
       const ArmMeasurement arms = blame(kPlant, "plant", [&] { return plant.measure_arms(); });
       ArmCommand command = blame(kController, "controller", [&] { return controller.on_tick(arms); });
@@ -99,11 +100,9 @@ ClosedLoopResult run_closed_loop(Plant& plant, controllers::Controller& controll
       fresh.clear();
       const double t_next = t_start + static_cast<double>(tick + 1) * options.tick_s;
       const PlantStatus status = blame(kPlant, "plant", [&] { return plant.advance(t_next, command, fresh); });
-      for (const TrueImpact& impact : fresh) {
-        // The impact happened whatever the sensor makes of it: recorded first.
-        result.true_impacts.push_back(impact);
-        blame(kSensor, "sensor", [&] { sensor.observe(impact); });
-      }
+      // The impacts happened whatever the sensor makes of them: recorded first.
+      result.true_impacts.insert(result.true_impacts.end(), fresh.begin(), fresh.end());
+      blame(kSensor, "sensor", [&] { sensor.observe(plant.time_s(), fresh); });
       if (status == PlantStatus::kLost) {
         result.outcome = RunOutcome::kLost;
         result.reason = plant.lost_reason();

@@ -1,6 +1,6 @@
 #pragma once
 // PhysicsPlant: the Bullet world of the Wiper machine (physics_world.h) behind
-// the Plant interface (core/plant.h), a drop-in replacement for the analytic
+// the Plant interface (plant/plant.h), a drop-in replacement for the analytic
 // plants (analytic/plants.h): the same intrinsic arm coordinates, the same
 // TrueImpact records, kLost with a reason when the puck leaves the wedge.
 //

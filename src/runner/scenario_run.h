@@ -70,4 +70,4 @@ struct ScenarioRun {
 // controller fault is an outcome, not an exception.
 ScenarioRun run_scenario(const scenario::Scenario& scenario, const ScenarioRunOptions& options = {});
 
-}  // namespace wiper::closed_loopner
+}  // namespace wiper::runner

@@ -138,4 +138,4 @@ std::string verdict(const closed_loop::ClosedLoopResult& result, const SteadySta
   return settled ? "stabilised" : "completed";
 }
 
-}  // namespace wiper::closed_loopner
+}  // namespace wiper::runner

@@ -20,4 +20,4 @@ SteadyState steady_state(const scenario::Scenario& scenario, const std::vector<T
 // "stabilised", "lost", "fault" or "completed" (scenario_run.h).
 std::string verdict(const closed_loop::ClosedLoopResult& result, const SteadyState& steady);
 
-}  // namespace wiper::closed_loopner
+}  // namespace wiper::runner

@@ -176,5 +176,28 @@ TEST(ClosedLoop, AControllerThatThrowsIsAControllerFaultNotThePlants) {
   EXPECT_FALSE(is_fault(RunOutcome::kLost));
 }
 
+// A sensor whose model fails once the plant has produced an impact.
+class FailingSensor final : public sensors::Sensor {
+ public:
+  void observe(double, const std::vector<TrueImpact>& impacts) override {
+    if (!impacts.empty()) throw std::runtime_error("detector saturated");
+  }
+  void collect(double, std::vector<sensors::Detection>&) override {}
+};
+
+TEST(ClosedLoop, ASensorThatThrowsIsASensorFaultAndTheImpactIsStillRecorded) {
+  auto plant = dropped_ball();
+  Recorder controller;
+  FailingSensor sensor;
+  ClosedLoopOptions options;
+  options.duration_s = 3.0;
+  const ClosedLoopResult result = run_closed_loop(plant, controller, sensor, plant.nominal_constants(), options);
+  EXPECT_EQ(result.outcome, RunOutcome::kSensorFault);
+  EXPECT_STREQ(to_string(result.outcome), "sensor-fault");
+  EXPECT_EQ(result.reason, "the sensor failed: detector saturated");
+  EXPECT_EQ(result.true_impacts.size(), 1u);
+  EXPECT_TRUE(controller.events.empty());
+}
+
 }  // namespace
 }  // namespace wiper::closed_loop

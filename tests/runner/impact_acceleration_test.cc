@@ -84,4 +84,4 @@ TEST(ImpactAcceleration, OnThePhysicsTheAcceleratingBranchIsLostWhenTheLoopClose
 }
 
 }  // namespace
-}  // namespace wiper::closed_loopner
+}  // namespace wiper::runner

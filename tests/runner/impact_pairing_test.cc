@@ -60,4 +60,4 @@ TEST(RecordsByImpact, BothArmsAtOneInstantPairByArm) {
 }
 
 }  // namespace
-}  // namespace wiper::closed_loopner
+}  // namespace wiper::runner
