@@ -139,42 +139,33 @@ std::unique_ptr<Plant> square_wedge(const Scenario& s) {
   return std::make_unique<analytic::SquareWedgePlant>(config);
 }
 
-// The arms' start: at rest at 0, or on the controller's first command.
-std::array<ArmSample, 2> arms_start(const Scenario& s, double t0_s, controllers::Controller* controller) {
+// The arms' start: at rest at 0, or on the controller's first command (the
+// runner asks for it, closed_loop/first_command.h), clamped to their range.
+std::array<ArmSample, 2> arms_start(const Scenario& s, const ArmCommand* first) {
   std::array<ArmSample, 2> arms{};
-  if (!controller) return arms;
-  ArmCommand first;
-  try {
-    controller->reset(scenario::controller_constants(s), t0_s);
-    ArmMeasurement at_start;
-    at_start.t_s = t0_s;
-    first = controller->on_tick(at_start);
-  } catch (const std::exception& error) {
-    throw ControllerStartFailure(std::string("the controller failed before the run: ") + error.what());
-  }
-  if (!is_finite(first, 2)) throw ControllerStartFailure("the controller's first command is not finite");
+  if (!first) return arms;
   for (std::size_t i = 0; i < 2; ++i) {
-    const double position = std::clamp(first.arms[i].position, s.plant.arm_min, s.plant.arm_max);
-    arms[i] = {position, position == first.arms[i].position ? first.arms[i].velocity : 0.0};
+    const double position = std::clamp(first->arms[i].position, s.plant.arm_min, s.plant.arm_max);
+    arms[i] = {position, position == first->arms[i].position ? first->arms[i].velocity : 0.0};
   }
   return arms;
 }
 
-std::unique_ptr<Plant> wiper_planar(const Scenario& s, controllers::Controller* controller) {
+std::unique_ptr<Plant> wiper_planar(const Scenario& s, const ArmCommand* first) {
   analytic::PlanarPlantConfig config;
   config.model = scenario::planar_model(s.plant);
   config.start = planar_start(s);
   config.start.last_edge.reset();
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
-  config.arms = arms_start(s, config.start.t_s, controller);
+  config.arms = arms_start(s, first);
   return std::make_unique<analytic::PlanarPlant>(config);
 }
 
 }  // namespace
 
 std::unique_ptr<physics::PhysicsPlant> build_wiper_physics_plant(const Scenario& s,
-                                                                 controllers::Controller* controller) {
+                                                                 const ArmCommand* first) {
   physics::PhysicsPlantConfig config;
   config.model = physics_model(s);
   const analytic::PlanarState start = planar_start(s);
@@ -183,13 +174,13 @@ std::unique_ptr<physics::PhysicsPlant> build_wiper_physics_plant(const Scenario&
   config.puck.velocity = start.velocity;
   config.arm_min_rad = s.plant.arm_min;
   config.arm_max_rad = s.plant.arm_max;
-  config.arms = arms_start(s, config.t0_s, controller);
+  config.arms = arms_start(s, first);
   return std::make_unique<physics::PhysicsPlant>(config);
 }
 
 namespace {
 
-std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Controller* controller) {
+std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, const ArmCommand* first) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the square wedge starts from a throw");
   physics_variants::SquareWedgePhysicsConfig config;
@@ -210,13 +201,13 @@ std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Cont
   config.puck_velocity_mps = {v[0], v[1]};
   config.edge_min_m = s.plant.arm_min;
   config.edge_max_m = s.plant.arm_max;
-  config.edges = arms_start(s, config.t0_s, controller);
+  config.edges = arms_start(s, first);
   return physics_variants::make_square_wedge_physics_plant(config);
 }
 
 // The throw's height is the ball's lowest point above the paddle's rest, as
 // for the analytic point ball: the centre is a radius higher.
-std::unique_ptr<Plant> ball_physics(const Scenario& s, controllers::Controller* controller) {
+std::unique_ptr<Plant> ball_physics(const Scenario& s, const ArmCommand* first) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the physics ball starts from a throw");
   physics_variants::BallPhysicsConfig config;
@@ -230,7 +221,7 @@ std::unique_ptr<Plant> ball_physics(const Scenario& s, controllers::Controller* 
   config.ball_velocity_mps = s.initial.velocity_mps.at(0);
   config.paddle_min_m = s.plant.arm_min;
   config.paddle_max_m = s.plant.arm_max;
-  config.paddle_start = arms_start(s, config.t0_s, controller)[0];
+  config.paddle_start = arms_start(s, first)[0];
   return physics_variants::make_ball_physics_plant(config);
 }
 
@@ -263,27 +254,44 @@ const std::vector<PlantFactoryEntry>& plant_factories() {
   // The builders that ignore the controller start from the initial state alone.
   static const std::vector<PlantFactoryEntry> table = {
       {PlantKind::kWiper, Backend::kPhysics,
-       [](const Scenario& s, controllers::Controller* c) -> std::unique_ptr<Plant> {
-         return build_wiper_physics_plant(s, c);
-       }},
-      {PlantKind::kWiper, Backend::kExactPlanar, &wiper_planar},
-      {PlantKind::kWiper, Backend::kMap,
-       [](const Scenario& s, controllers::Controller*) { return wiper_map(s); }},
-      {PlantKind::kSquareWedge, Backend::kPhysics, &square_wedge_physics},
+       [](const Scenario& s, const ArmCommand* first) -> std::unique_ptr<Plant> {
+         return build_wiper_physics_plant(s, first);
+       },
+       true},
+      {PlantKind::kWiper, Backend::kExactPlanar, &wiper_planar, true},
+      {PlantKind::kWiper, Backend::kMap, [](const Scenario& s, const ArmCommand*) { return wiper_map(s); }, false},
+      {PlantKind::kSquareWedge, Backend::kPhysics, &square_wedge_physics, true},
       {PlantKind::kSquareWedge, Backend::kExact,
-       [](const Scenario& s, controllers::Controller*) { return square_wedge(s); }},
-      {PlantKind::kBall, Backend::kPhysics, &ball_physics},
-      {PlantKind::kBall, Backend::kExact, [](const Scenario& s, controllers::Controller*) { return ball(s); }},
-      {PlantKind::kBall, Backend::kMap, [](const Scenario& s, controllers::Controller*) { return ball(s); }},
+       [](const Scenario& s, const ArmCommand*) { return square_wedge(s); }, false},
+      {PlantKind::kBall, Backend::kPhysics, &ball_physics, true},
+      {PlantKind::kBall, Backend::kExact, [](const Scenario& s, const ArmCommand*) { return ball(s); }, false},
+      {PlantKind::kBall, Backend::kMap, [](const Scenario& s, const ArmCommand*) { return ball(s); }, false},
   };
   return table;
 }
 
-std::unique_ptr<Plant> build_plant(const Scenario& s, controllers::Controller* first_command_from) {
+namespace {
+
+const PlantFactoryEntry& factory_of(const Scenario& s) {
   for (const PlantFactoryEntry& entry : plant_factories())
-    if (entry.kind == s.plant.kind && entry.backend == s.plant.backend) return entry.build(s, first_command_from);
+    if (entry.kind == s.plant.kind && entry.backend == s.plant.backend) return entry;
   throw ParameterError("plant.backend", to_string(s.plant.backend),
                        "a backend that runs for this plant (see docs/scenarios.md)");
+}
+
+}  // namespace
+
+std::unique_ptr<Plant> build_plant(const Scenario& s, const ArmCommand* first_command) {
+  return factory_of(s).build(s, first_command);
+}
+
+double start_time_s(const Scenario& s) {
+  return s.plant.kind == PlantKind::kWiper ? planar_start(s).t_s : s.initial.time_s;
+}
+
+std::optional<ArmCommand> first_command_for(const Scenario& s, controllers::Controller& controller) {
+  if (!factory_of(s).arms_start_on_first_command) return std::nullopt;
+  return closed_loop::first_command(controller, scenario::controller_constants(s), start_time_s(s));
 }
 
 }  // namespace wiper::runner

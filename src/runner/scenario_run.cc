@@ -18,14 +18,14 @@ namespace {
 // exact planar model beside the physics (same geometry, puck radius included).
 // The maps start only from an impact state, so nothing shadows a thrown puck
 // on the exact planar model.
-std::unique_ptr<Plant> shadow_plant(const scenario::Scenario& s, controllers::Controller& controller,
+std::unique_ptr<Plant> shadow_plant(const scenario::Scenario& s, const ArmCommand* first_command,
                                     std::string& kind) {
   kind = "none";
   if (s.plant.kind != PlantKind::kWiper || s.plant.backend != scenario::Backend::kPhysics) return nullptr;
   scenario::Scenario planar = s;
   planar.plant.backend = scenario::Backend::kExactPlanar;
   kind = "exact-planar";
-  return build_plant(planar, &controller);
+  return build_plant(planar, first_command);
 }
 
 // Done / total, clamped to [0, 1].
@@ -43,9 +43,13 @@ ScenarioRun run_scenario(const scenario::Scenario& s, const ScenarioRunOptions& 
   SensedPlant sensed;
   std::unique_ptr<Plant> shadow;
   try {
-    sensed = build_sensed_plant(s, controller.get());
-    if (options.record_frames) shadow = shadow_plant(s, *controller, out.ghost_kind);
-  } catch (const ControllerStartFailure& failure) {
+    // The runner asks the controller where the arms start, once, for the
+    // plant and its shadow alike.
+    const std::optional<ArmCommand> first = first_command_for(s, *controller);
+    const ArmCommand* first_command = first ? &*first : nullptr;
+    sensed = build_sensed_plant(s, first_command);
+    if (options.record_frames) shadow = shadow_plant(s, first_command, out.ghost_kind);
+  } catch (const closed_loop::ControllerStartFailure& failure) {
     out.result.outcome = closed_loop::RunOutcome::kControllerFault;
     out.result.reason = failure.what();
     out.verdict = "fault";

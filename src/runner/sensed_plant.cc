@@ -32,17 +32,17 @@ class TapFeed final : public sensors::ArmMotionFeed {
 
 }  // namespace
 
-SensedPlant build_sensed_plant(const scenario::Scenario& s, controllers::Controller* first_command_from) {
+SensedPlant build_sensed_plant(const scenario::Scenario& s, const ArmCommand* first_command) {
   SensedPlant out;
   if (s.sensor.kind == scenario::SensorKind::kContact) {
-    out.plant = build_plant(s, first_command_from);
+    out.plant = build_plant(s, first_command);
     out.sensor = std::make_unique<sensors::ImpactSensor>(s.sensor.contact, out.plant->nominal_constants().arm_count);
     return out;
   }
   if (s.plant.kind != PlantKind::kWiper || s.plant.backend != scenario::Backend::kPhysics || s.plant.ideal_physics)
     throw ParameterError("sensor.kind", "accelerometer", "the wiper plant on the physics backend in full mode",
                          "only its arms are kicked by the impacts");
-  std::unique_ptr<physics::PhysicsPlant> physics = build_wiper_physics_plant(s, first_command_from);
+  std::unique_ptr<physics::PhysicsPlant> physics = build_wiper_physics_plant(s, first_command);
   out.tap = std::make_unique<physics::ArmStepTap>(*physics);
   out.plant = std::move(physics);
   out.feed = std::make_unique<TapFeed>(*out.tap);

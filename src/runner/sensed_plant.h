@@ -28,6 +28,6 @@ struct SensedPlant {
 };
 
 // As build_plant (plant_builder.h), with the sensor; throws as it does.
-SensedPlant build_sensed_plant(const scenario::Scenario& scenario, controllers::Controller* first_command_from);
+SensedPlant build_sensed_plant(const scenario::Scenario& scenario, const ArmCommand* first_command);
 
 }  // namespace wiper::runner

@@ -29,7 +29,8 @@ inline std::unique_ptr<controllers::Controller> builtin_controller(const scenari
 
 // The loop as runner/scenario_run.cc runs it, without recording.
 inline closed_loop::ClosedLoopResult run_loop(const scenario::Scenario& s, controllers::Controller& controller) {
-  const std::unique_ptr<Plant> plant = runner::build_plant(s, &controller);
+  const std::optional<ArmCommand> first = runner::first_command_for(s, controller);
+  const std::unique_ptr<Plant> plant = runner::build_plant(s, first ? &*first : nullptr);
   sensors::ImpactSensor sensor(s.sensor.contact, plant->nominal_constants().arm_count);
   closed_loop::ClosedLoopOptions loop;
   loop.tick_s = s.controller.tick_s;

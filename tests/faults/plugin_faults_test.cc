@@ -131,12 +131,12 @@ TEST(PluginFaultsIsolated, EveryFaultEndsTheRunWithItsReason) {
   }
 }
 
-// The plant builder asks the controller for its first command before the
-// closed loop (runner/plant_builder.h): a plugin that fails there is a
+// The runner asks the controller for its first command before the closed loop
+// (runner/plant_builder.h, first_command_for): a plugin that fails there is a
 // ControllerStartFailure, which a scenario run reports as a controller fault.
 TEST(PluginFaultsIsolated, AFaultAtTheFirstResetIsAControllerFault) {
   const auto crashing = faulty_plugin_scenario("crash", "reset", 1);
-  EXPECT_THROW(runner::build_plant(crashing, isolated(crashing).get()), runner::ControllerStartFailure);
+  EXPECT_THROW(runner::first_command_for(crashing, *isolated(crashing)), closed_loop::ControllerStartFailure);
   const auto thrown = faulty_plugin_scenario("throw", "reset", 1);
   const runner::ScenarioRun run = runner::run_scenario(thrown);
   EXPECT_EQ(run.verdict, "fault");

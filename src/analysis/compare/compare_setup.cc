@@ -4,6 +4,7 @@
 
 #include "analytic/planar_dynamics.h"
 #include "analytic/planar_projection.h"
+#include "closed_loop/first_command.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 #include "runner/plant_builder.h"
@@ -104,10 +105,7 @@ void start_arms_on_first_command(CompareSetup& setup) {
   controllers::ControllerRegistry registry;
   controllers::register_builtin_controllers(registry);
   const auto controller = registry.create(setup.controller, PlantKind::kWiper);
-  controller->reset(setup.controller_constants, setup.plant.t0_s);
-  ArmMeasurement at_start;
-  at_start.t_s = setup.plant.t0_s;
-  const ArmCommand first = controller->on_tick(at_start);
+  const ArmCommand first = closed_loop::first_command(*controller, setup.controller_constants, setup.plant.t0_s);
   for (std::size_t i = 0; i < 2; ++i) setup.plant.arms[i] = {first.arms[i].position, first.arms[i].velocity};
 }
 
