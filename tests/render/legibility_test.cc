@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 
 #include "image_probe.h"
@@ -15,7 +14,6 @@
 #include "render/legend.h"
 #include "render/overlay.h"
 #include "render/palette.h"
-#include "render/png_writer.h"
 #include "render/read_recording.h"
 #include "render/scene_builder.h"
 #include "render/table_extent.h"
@@ -93,7 +91,6 @@ TEST(TableExtent, TheRenderedTableHoldsTheArmsInEveryFrame) {
   const Viewport& scene = renderer.layout().scene;
   for (int frame : {0, 9, 13}) {
     const Image image = renderer.render(frame);
-    if (std::getenv("WIPER_TEST_PNG")) write_png(std::string(std::getenv("WIPER_TEST_PNG")) + std::to_string(frame) + ".png", image);
     // The table's pixel rectangle is the projection of the drawn table.
     const auto table_pixels = test::pixels_where(image, scene, is_table);
     ASSERT_GT(table_pixels.size(), 10000u);
