@@ -1,6 +1,6 @@
 #pragma once
 // An RGB image, 8 bits per channel, rows top-down (row 0 is the top of the
-// picture), as PNG files and ffmpeg's rgb24 expect them.
+// picture), as PNG files expect them.
 
 #include <cstdint>
 #include <cstring>

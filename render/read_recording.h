@@ -7,7 +7,7 @@
 //   trajectory.csv   required, `frames` rows, frame numbers 0, 1, 2, ...,
 //                    times non-decreasing
 //   impacts.csv      optional (no impact overlays without it); its `true` rows
-//   reference.csv    optional (no reference pattern without it); k from 2 by
+//   reference.csv    optional (no reference flights in the chart without it); k from 2 by
 //                    docs/recording.md, any first k >= 1 is read, then k
 //                    must rise by one per row
 
