@@ -133,7 +133,9 @@ void IncrementalEdgeFilter::apply(const Image& frame, Image& out, const Viewport
   for (int y = r.y0 + 1; y < r.y1 - 1; ++y)
     for (int b = 0; b < blocks;) {
       // A run of blocks where this row or the rows above and below it differ.
-      const auto needed = [&](int block) { return is_dirty(y - 1, block) || is_dirty(y, block) || is_dirty(y + 1, block); };
+      const auto needed = [&](int block) {
+        return is_dirty(y - 1, block) || is_dirty(y, block) || is_dirty(y + 1, block);
+      };
       if (!needed(b)) {
         ++b;
         continue;

@@ -14,7 +14,8 @@ FrameRenderer::FrameRenderer(const Recording& recording, const FrameRendererOpti
   ModelSet models = load_models(options.models_dir.empty() ? default_models_directory() : options.models_dir);
   // The unit hole becomes the whole table's pattern, once per recording.
   mesh_of(models, Model::kAirHoles) = air_hole_pattern(table_, mesh_of(models, Model::kAirHoles));
-  gl_ = std::make_unique<GlRenderer>(GlRendererOptions{options.width, options.height, options.antialiasing, options.cache_still_items}, models);
+  const GlRendererOptions gl{options.width, options.height, options.antialiasing, options.cache_still_items};
+  gl_ = std::make_unique<GlRenderer>(gl, models);
 }
 
 void FrameRenderer::render(int index, Image& image) {

@@ -23,7 +23,8 @@ std::vector<LegendEntry> legend_entries(const Recording& recording) {
                                                     : "ghost: " + meta.ghost + " model, same commands"});
   }
   const char* arm = meta.plant == PlantShape::kSquareWedge ? " edge" : " arm";
-  entries.push_back({Swatch::kBar, to_rgb(palette::kRightArm), ball ? std::string("paddle") : std::string("right") + arm});
+  entries.push_back(
+      {Swatch::kBar, to_rgb(palette::kRightArm), ball ? std::string("paddle") : std::string("right") + arm});
   if (!ball) entries.push_back({Swatch::kBar, to_rgb(palette::kLeftArm), std::string("left") + arm});
   entries.push_back({Swatch::kBar, to_rgb(over(palette::kFlash, palette::kRightArm, palette::kFlashMix)),
                      std::string("just hit: an impact")});
@@ -75,7 +76,8 @@ void draw_legend(Image& image, const std::vector<PlacedLegendEntry>& legend, int
       const double r = s.width / 2.0, cx = s.x + r, cy = s.y + r;
       for (int y = s.y; y < s.y + s.height; ++y)
         for (int x = s.x; x < s.x + s.width; ++x)
-          if ((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) <= r * r) image.set(x, y, p.entry.colour);
+          if ((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) <= r * r)
+            image.set(x, y, p.entry.colour);
     } else {
       image.fill(s.x, s.y, s.width, s.height, p.entry.colour);
     }

@@ -161,7 +161,8 @@ void OverlayPainter::draw(Image& image, const FrameLayout& layout, double t_s) c
   for (int k = first; k <= last; ++k) {
     const auto i = static_cast<size_t>(k - 1);
     if (i < recording_.reference_flight_s.size() && std::isfinite(recording_.reference_flight_s[i]))
-      image.fill(x_of(k) - half, y_of(recording_.reference_flight_s[i]), 2 * half + 1, std::max(1, s), palette::kReferenceTick);
+      image.fill(x_of(k) - half, y_of(recording_.reference_flight_s[i]), 2 * half + 1, std::max(1, s),
+                 palette::kReferenceTick);
     // The flight ending at impact k is known once impact k has happened.
     if (i < flight_to_.size() && static_cast<size_t>(k) <= now && std::isfinite(flight_to_[i]))
       image.fill(x_of(k) - s - 1, y_of(flight_to_[i]) - s - 1, 2 * s + 3, 2 * s + 3, palette::kFlightDot);
