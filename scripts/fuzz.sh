@@ -18,7 +18,7 @@ root=$(pwd)
 build=${WIPER_FUZZ_BUILD:-$root/build-fuzz}
 
 # clang and its libFuzzer runtime, installed by the project's setup when missing.
-WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 "$root/scripts/setup.sh"
+WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 "$root/scripts/setup.sh" tests
 
 replay=0
 targets=(scenario sweep recording)

@@ -40,7 +40,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:abort_on_erro
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
-ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE long "$@" || status=$?
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "long|cluster" "$@" || status=$?
 done_at=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((done_at - built)) s, total $((done_at - start)) s (status $status)"
 exit $status

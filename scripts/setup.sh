@@ -2,21 +2,52 @@
 # Installs the project's dependencies from Debian's packages (idempotent: a no-op
 # when everything is present) and configures and builds the project in build/.
 #
-#   scripts/setup.sh            install + configure + build (Release)
+#   scripts/setup.sh            the main job: its packages, then only the wiper
+#                               program and the libraries it links (Release)
+#   scripts/setup.sh tests      also the tests' packages; configures the tests and
+#                               benchmarks on and builds everything (scripts/test.sh)
+#   scripts/setup.sh cluster    also Slurm and munge, install only: the one-node
+#                               cluster of tests/cluster (docs/sweeps.md)
 #   WIPER_BUILD_TYPE=Debug scripts/setup.sh
-#   WIPER_SKIP_BUILD=1 scripts/setup.sh   install only
-#   WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 scripts/setup.sh
+#   WIPER_SKIP_BUILD=1 scripts/setup.sh tests   install only
+#   WIPER_EXTRA_PACKAGES="clang libclang-rt-14-dev" WIPER_SKIP_BUILD=1 scripts/setup.sh tests
 #                               also these (scripts/fuzz.sh and sanitize.sh ask for clang)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(
+mode=${1:-main}
+case "$mode" in
+  main | tests | cluster) ;;
+  *)
+    echo "usage: scripts/setup.sh [main|tests|cluster]" >&2
+    exit 2
+    ;;
+esac
+
+# What `wiper run ... --video` needs: the compiler and build tools, the
+# libraries the program links, gnuplot for a run's plots, ffmpeg for its video.
+main_packages=(
   cmake g++ make pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox parallel
+  gnuplot-nox
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
+# What only the tests and benchmarks need (scripts/test.sh), one package a line.
+test_packages=(
+  libgtest-dev
+  libgmock-dev
+  libbenchmark-dev
+  parallel
+)
+# The one-node Slurm cluster that tests scripts/sweep_slurm.sh (label cluster).
+cluster_packages=(
+  slurm-wlm
+  munge
+)
+
+packages=("${main_packages[@]}")
+[ "$mode" = main ] || packages+=("${test_packages[@]}")
+[ "$mode" = cluster ] && packages+=("${cluster_packages[@]}")
 # shellcheck disable=SC2206  # a space-separated list, split on purpose
 packages+=(${WIPER_EXTRA_PACKAGES:-})
 
@@ -38,9 +69,20 @@ if ((${#missing[@]})); then
 fi
 
 [ "${WIPER_SKIP_BUILD:-0}" = 1 ] && exit 0
+[ "$mode" = cluster ] && exit 0
 
 build_type=${WIPER_BUILD_TYPE:-Release}
 jobs=$(nproc 2>/dev/null || echo 2)
 # Warnings are errors in the project's own code (never in dependencies).
-cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" -DWIPER_WERROR=ON >/dev/null
-cmake --build build -j "$jobs"
+configure=(cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" -DWIPER_WERROR=ON)
+if [ "$mode" = tests ]; then
+  "${configure[@]}" -DWIPER_BUILD_TESTS=ON -DWIPER_BUILD_BENCH=ON >/dev/null
+  cmake --build build -j "$jobs"
+else
+  # A fresh build directory is configured without the tests and benchmarks (so
+  # that GoogleTest and Google Benchmark need not be installed); one that
+  # scripts/test.sh configured keeps them, and only the program is rebuilt.
+  [ -f build/CMakeCache.txt ] || configure+=(-DWIPER_BUILD_TESTS=OFF -DWIPER_BUILD_BENCH=OFF)
+  "${configure[@]}" >/dev/null
+  cmake --build build -j "$jobs" --target wiper
+fi

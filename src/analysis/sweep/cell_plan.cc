@@ -75,14 +75,13 @@ KeyValues grid_values(const std::vector<Axis>& grid, int index) {
   return values;
 }
 
-std::vector<PlannedCell> plan_cells(const SweepSpec& spec) {
+std::vector<PlannedCell> plan_cells(const SweepSpec& spec, const std::vector<int>& indices) {
   Node base = scenario::load_tree(spec.base);
   for (const Assignment& a : spec.fixed) assign(base, a);
   const std::string default_name = spec.base.stem().string();
   std::vector<PlannedCell> cells;
-  const int count = spec.cell_count();
-  cells.reserve(static_cast<std::size_t>(count));
-  for (int index = 0; index < count; ++index) {
+  cells.reserve(indices.size());
+  for (const int index : indices) {
     PlannedCell cell;
     cell.index = index;
     Node tree = base;
@@ -121,6 +120,12 @@ std::vector<PlannedCell> plan_cells(const SweepSpec& spec) {
     cells.push_back(std::move(cell));
   }
   return cells;
+}
+
+std::vector<PlannedCell> plan_cells(const SweepSpec& spec) {
+  std::vector<int> every(static_cast<std::size_t>(spec.cell_count()));
+  for (std::size_t i = 0; i < every.size(); ++i) every[i] = static_cast<int>(i);
+  return plan_cells(spec, every);
 }
 
 }  // namespace wiper::sweep

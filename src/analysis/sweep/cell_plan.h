@@ -29,6 +29,9 @@ struct PlannedCell {
 // Throws scenario::ScenarioError (located in the sweep file or the base) when
 // a cell's scenario is refused.
 std::vector<PlannedCell> plan_cells(const SweepSpec& spec);
+// Only the cells at these indices (valid ones, of a grid or a list), in this
+// order: what an adaptive sweep (refinement.h) runs of its finest grid.
+std::vector<PlannedCell> plan_cells(const SweepSpec& spec, const std::vector<int>& indices);
 
 // The values of the cell at `index` of a grid (first axis slowest).
 KeyValues grid_values(const std::vector<Axis>& grid, int index);

@@ -81,6 +81,15 @@ const Style kStyles[] = {{"on-orbit", "pt 7 ps 1.3 lc rgb '#1a7f37'", "simulated
                          {"crashed", "pt 3 ps 1.2 lc rgb '#000000'", "simulated: crashed"},
                          {"refused", "pt 1 ps 0.8 lc rgb '#909090'", "no orbit (cell refused)"}};
 
+// The plan holds every cell of a sweep by index, or (an adaptive sweep) some
+// of its fine grid's, sorted by index.
+const PlannedCell& planned_cell(const std::vector<PlannedCell>& plan, int index) {
+  const auto at = static_cast<std::size_t>(index);
+  if (at < plan.size() && plan[at].index == index) return plan[at];
+  return *std::lower_bound(plan.begin(), plan.end(), index,
+                           [](const PlannedCell& cell, int i) { return cell.index < i; });
+}
+
 }  // namespace
 
 std::string simulated_class(const CellResult& c, double tolerance) {
@@ -117,7 +126,7 @@ std::vector<MapCell> map_cells(const SweepSpec& spec, const std::vector<PlannedC
     cell.y = number_or_nan(value_of(c.values, spec.map.y_key));
     cell.simulated = simulated_class(c, spec.map.orbit_tolerance);
     if (spec.map.analytic != AnalyticRegion::kNone) {
-      if (const auto point = orbit_point(plan[static_cast<std::size_t>(c.index)].scenario)) {
+      if (const auto point = orbit_point(planned_cell(plan, c.index).scenario)) {
         cell.has_prediction = true;
         cell.analytic = predict(spec.map, *point);
         cell.agrees = (cell.simulated == "on-orbit") == cell.analytic.stable;

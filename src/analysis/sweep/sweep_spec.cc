@@ -65,28 +65,14 @@ void check_key_path(const std::string& key, const scenario::SourceLocation& wher
 }
 
 // {from, to, count}: count values evenly spaced, both ends included.
-std::vector<Node> evenly_spaced(const Node& node, const std::string& path) {
+EvenSpacing read_spacing(const Node& node, const std::string& path) {
   const MapReader range(&node, path, {"from", "to", "count"}, node.where);
   const Range any{-std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), Bound::kClosed,
                   Bound::kClosed, ""};
   range.require("from", "a number");
   range.require("to", "a number");
   range.require("count", "an integer in [1, 1000000]");
-  const double from = range.number("from", any, 0), to = range.number("to", any, 0);
-  const long long count = range.integer("count", 1, kMaxCells, 1);
-  std::vector<Node> values;
-  for (long long i = 0; i < count; ++i) {
-    // The ends exactly: from + (to - from) * i / (count - 1) may miss `to` by an ulp.
-    const double value = count == 1 ? from
-                         : i == count - 1 ? to
-                                          : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
-    Node item;
-    item.kind = Node::Kind::kScalar;
-    item.scalar = format_number(value);
-    item.where = node.where;
-    values.push_back(item);
-  }
-  return values;
+  return {range.number("from", any, 0), range.number("to", any, 0), range.integer("count", 1, kMaxCells, 1)};
 }
 
 std::vector<Axis> read_grid(const Node& node, const std::string& path) {
@@ -96,12 +82,13 @@ std::vector<Axis> read_grid(const Node& node, const std::string& path) {
   std::vector<Axis> axes;
   for (const scenario::MapEntry& entry : node.entries) {
     check_key_path(entry.key, entry.key_where, path);
-    Axis axis{entry.key, {}, entry.key_where};
+    Axis axis{entry.key, {}, entry.key_where, std::nullopt};
     const std::string key = join_key(path, entry.key);
     if (entry.value.kind == Node::Kind::kSequence) {
       axis.values = entry.value.items;
     } else if (entry.value.kind == Node::Kind::kMap) {
-      axis.values = evenly_spaced(entry.value, key);
+      axis.spacing = read_spacing(entry.value, key);
+      axis.values = evenly_spaced_values(*axis.spacing, entry.value.where);
     }
     if (axis.values.empty())
       throw ScenarioError(entry.value.where, key, entry.value.kind == Node::Kind::kSequence
@@ -219,6 +206,23 @@ std::string flow_text(const Node& node) {
     }
   }
   return "~";
+}
+
+std::vector<Node> evenly_spaced_values(const EvenSpacing& spacing, const scenario::SourceLocation& where) {
+  const auto [from, to, count] = spacing;
+  std::vector<Node> values;
+  for (long long i = 0; i < count; ++i) {
+    // The ends exactly: from + (to - from) * i / (count - 1) may miss `to` by an ulp.
+    const double value = count == 1 ? from
+                         : i == count - 1 ? to
+                                          : from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+    Node item;
+    item.kind = Node::Kind::kScalar;
+    item.scalar = format_number(value);
+    item.where = where;
+    values.push_back(item);
+  }
+  return values;
 }
 
 std::string Assignment::value_text() const { return flow_text(value); }

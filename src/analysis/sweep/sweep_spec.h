@@ -6,6 +6,7 @@
 // key is refused at file:line:column with the nearest valid key.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,23 @@ struct Assignment {
   std::string value_text() const;  // the value as flow YAML ("40", "[0, 0.5]", "{a: 1}")
 };
 
+// {from, to, count}: an axis of evenly spaced values, both ends included.
+struct EvenSpacing {
+  double from = 0, to = 0;
+  long long count = 1;
+};
+
 // A grid axis: one key and its values, in order.
 struct Axis {
   std::string key;
   std::vector<scenario::Node> values;
   scenario::SourceLocation key_where;
+  std::optional<EvenSpacing> spacing;  // set when the file gave {from, to, count}
 };
+
+// The values of {from, to, count}, as the sweep file's reader makes them: a
+// finer grid over the same range holds the coarser one's values bit for bit.
+std::vector<scenario::Node> evenly_spaced_values(const EvenSpacing& spacing, const scenario::SourceLocation& where);
 
 // Values computed per cell from the cell's own scenario (cell_derivations.h).
 struct Derivations {
