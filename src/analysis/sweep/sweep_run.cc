@@ -39,12 +39,15 @@ SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOpt
   SweepRunStats stats;
   stats.cells = static_cast<int>(cells.size());
   report::ensure_directory(cells_directory(options.out_dir));
+  // Positions in `cells`, which may hold only some of a sweep's cells (an
+  // adaptive sweep's level: refinement.h).
   std::vector<int> todo;
-  for (const PlannedCell& cell : cells) {
+  for (std::size_t position = 0; position < cells.size(); ++position) {
+    const PlannedCell& cell = cells[position];
     if (!options.shard.contains(cell.index)) continue;
     ++stats.in_shard;
     if (finished_cell(options.out_dir, cell)) ++stats.already_done;
-    else todo.push_back(cell.index);
+    else todo.push_back(static_cast<int>(position));
   }
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&start] {
@@ -53,7 +56,7 @@ SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOpt
   report::ProgressBar bar("sweep", options.progress_bar && !todo.empty());
   const int total = static_cast<int>(todo.size());
   bar.update(0.0, progress_detail(0, total, 0));
-  const auto work = [&](int index) {
+  const auto work = [&](int position) {
     // AddressSanitizer reserves terabytes of address space for its shadow
     // memory: under it, an address-space cap would fail every cell.
     if (options.cell_memory_limit_bytes > 0 && !kAddressSanitizer) {
@@ -61,7 +64,7 @@ SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOpt
                        static_cast<rlim_t>(options.cell_memory_limit_bytes)};
       ::setrlimit(RLIMIT_AS, &cap);
     }
-    const CellResult result = options.runner(cells[static_cast<std::size_t>(index)]);
+    const CellResult result = options.runner(cells[static_cast<std::size_t>(position)]);
     try {
       write_cell(options.out_dir, result);
     } catch (const report::OutputError& e) {
@@ -71,8 +74,8 @@ SweepRunStats run_sweep(const std::vector<PlannedCell>& cells, const SweepRunOpt
     return 0;
   };
   int done = 0;
-  const auto finished = [&](int index, const ChildExit& exit) {
-    const PlannedCell& cell = cells[static_cast<std::size_t>(index)];
+  const auto finished = [&](int position, const ChildExit& exit) {
+    const PlannedCell& cell = cells[static_cast<std::size_t>(position)];
     if (!exit.signalled && exit.code == 0) {
       ++stats.ran;
     } else if (exit.signalled && is_crash_signal(exit.signal)) {
