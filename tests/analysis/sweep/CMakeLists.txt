@@ -1,8 +1,8 @@
 # The sweep library (unit), the wiper sweep command and its GNU parallel
 # recipe and a small period-two map (e2e), and the bundled sweeps of Figs. 6.5,
 # 6.6 and 6.8 against their analytic regions (long).
-set(sweep_e2e_tests sweep_cli_test gnu_parallel_test period_two_sweep_test)
-set(sweep_long_tests fig_6_5_physics_test fig_6_6_6_8_sweeps_test)
+set(sweep_e2e_tests sweep_cli_test gnu_parallel_test period_two_sweep_test refined_sweep_cli_test)
+set(sweep_long_tests fig_6_5_physics_test fig_6_6_6_8_sweeps_test refined_fig_6_5_map_test)
 file(GLOB sweep_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(source ${sweep_tests})
   get_filename_component(stem ${source} NAME_WE)
