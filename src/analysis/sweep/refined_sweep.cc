@@ -11,8 +11,16 @@ namespace fs = std::filesystem;
 RefinedRunStats run_refined_sweep(const RefinedGrid& grid, const SweepRunOptions& options) {
   RefinedRunStats stats;
   SweepRunStats& t = stats.totals;
+  // A level's cells are dealt to the shards round-robin by their rank in the
+  // level, not by fine index: the coarse cells' fine indices are all multiples
+  // of 2^LEVELS, and would fall to one shard.
+  SweepRunOptions whole = options;
+  whole.shard = Shard{};
   const auto run = [&](int, const std::vector<PlannedCell>& cells) {
-    const SweepRunStats level = run_sweep(cells, options);
+    std::vector<PlannedCell> share;
+    for (std::size_t rank = 0; rank < cells.size(); ++rank)
+      if (options.shard.contains(static_cast<int>(rank))) share.push_back(cells[rank]);
+    const SweepRunStats level = run_sweep(share, whole);
     t.in_shard += level.in_shard;
     t.already_done += level.already_done;
     t.ran += level.ran;

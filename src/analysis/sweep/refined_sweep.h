@@ -1,7 +1,8 @@
 #pragma once
 // Running and merging an adaptive sweep (refinement.h): the levels one after
 // the other, each a plain sweep of its new cells (sweep_run.h) into the same
-// cells/ directory, under their fine-grid indices. A shard stops at the first
+// cells/ directory, under their fine-grid indices. Shard I of N runs the
+// cells of rank I - 1 modulo N in each level (by fine index). A shard stops at the first
 // level whose earlier cells other shards have not finished yet: run it again
 // once they have (docs/sweeps.md); every invocation resumes where the records
 // end, so a killed refinement loses only the cells in flight.
