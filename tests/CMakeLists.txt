@@ -14,39 +14,64 @@ function(wiper_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-file(GLOB analytic_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/analytic/*_test.cc)
-foreach(source ${analytic_tests})
-  get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(analytic_${stem} LABEL unit SOURCES ${source} LIBS wiper_analytic)
-endforeach()
+# A test of the wiper program itself: it knows the program's path and the
+# source tree (WIPER_EXECUTABLE, WIPER_SOURCE_DIR), includes the shared test
+# helpers of tests/, and is built after the program.
+function(wiper_add_program_test name)
+  wiper_add_test(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
+    WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  add_dependencies(${name} wiper)
+endfunction()
+
+# One test program per *_test.cc of the current folder (or FOLDER below it),
+# named PREFIX_<stem>, labelled LABEL and linked with LIBS, each with the
+# compile DEFINITIONS and built after DEPENDS; stems in EXCLUDE are left to
+# the caller. PROGRAM: each is a test of the wiper program
+# (wiper_add_program_test).
+function(wiper_add_test_folder)
+  cmake_parse_arguments(ARG "PROGRAM" "FOLDER;PREFIX;LABEL" "LIBS;DEFINITIONS;DEPENDS;EXCLUDE" ${ARGN})
+  set(folder ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ARG_FOLDER)
+    set(folder ${folder}/${ARG_FOLDER})
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cc)
+  foreach(source ${sources})
+    get_filename_component(stem ${source} NAME_WE)
+    if(stem IN_LIST ARG_EXCLUDE)
+      continue()
+    endif()
+    set(name ${ARG_PREFIX}_${stem})
+    if(ARG_PROGRAM)
+      wiper_add_program_test(${name} LABEL ${ARG_LABEL} SOURCES ${source} LIBS ${ARG_LIBS})
+    else()
+      wiper_add_test(${name} LABEL ${ARG_LABEL} SOURCES ${source} LIBS ${ARG_LIBS})
+    endif()
+    if(ARG_DEFINITIONS)
+      target_compile_definitions(${name} PRIVATE ${ARG_DEFINITIONS})
+    endif()
+    if(ARG_DEPENDS)
+      add_dependencies(${name} ${ARG_DEPENDS})
+    endif()
+  endforeach()
+endfunction()
 
 add_subdirectory(plugins)
 add_subdirectory(barrier)
 
-file(GLOB controller_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*_test.cc)
-foreach(source ${controller_tests})
-  get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(controllers_${stem} LABEL unit SOURCES ${source} LIBS wiper_controllers)
-  target_compile_definitions(controllers_${stem} PRIVATE
-    WIPER_EXAMPLE_PLUGIN="$<TARGET_FILE:example_plugin>"
-    WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
-    WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
-    WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>")
-  add_dependencies(controllers_${stem} example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
-endforeach()
-
-file(GLOB sensor_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*_test.cc)
-foreach(source ${sensor_tests})
-  get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(sensors_${stem} LABEL unit SOURCES ${source} LIBS wiper_sensors)
-endforeach()
-
+wiper_add_test_folder(FOLDER analytic PREFIX analytic LABEL unit LIBS wiper_analytic)
+wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wiper_controllers
+  DEFINITIONS WIPER_EXAMPLE_PLUGIN="$<TARGET_FILE:example_plugin>"
+              WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
+              WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
+              WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>"
+  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
+wiper_add_test_folder(FOLDER sensors PREFIX sensors LABEL unit LIBS wiper_sensors)
 # Closed loops: controllers on the analytic plants, through the sensors.
-file(GLOB closed_loop_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/closed_loop/*_test.cc)
-foreach(source ${closed_loop_tests})
-  get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(closed_loop_${stem} LABEL unit SOURCES ${source} LIBS wiper_closed_loop wiper_analytic wiper_report)
-endforeach()
+wiper_add_test_folder(FOLDER closed_loop PREFIX closed_loop LABEL unit
+  LIBS wiper_closed_loop wiper_analytic wiper_report)
 
 add_subdirectory(report)
 add_subdirectory(cli)

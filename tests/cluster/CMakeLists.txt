@@ -2,9 +2,4 @@
 # started on this machine (scripts/local_slurm.sh). Label cluster: excluded
 # from the default suite (it installs slurm-wlm and munge and starts daemons);
 # run it with `ctest --test-dir build -L cluster` (.ci/run does).
-wiper_add_test(cluster_slurm_sweep_test LABEL cluster SOURCES slurm_sweep_test.cc LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cluster_slurm_sweep_test PRIVATE
-  WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
-  WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(cluster_slurm_sweep_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(cluster_slurm_sweep_test wiper)
+wiper_add_program_test(cluster_slurm_sweep_test LABEL cluster SOURCES slurm_sweep_test.cc LIBS nlohmann_json::nlohmann_json)

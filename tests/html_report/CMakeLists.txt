@@ -2,7 +2,7 @@
 # refusals and bounds (e2e), and the pages in headless Chromium (e2e).
 wiper_add_test(html_report_pieces_test LABEL unit SOURCES pieces_test.cc LIBS wiper_html_report)
 
-wiper_add_test(html_report_command_test LABEL e2e SOURCES report_command_test.cc LIBS nlohmann_json::nlohmann_json)
+wiper_add_program_test(html_report_command_test LABEL e2e SOURCES report_command_test.cc LIBS nlohmann_json::nlohmann_json)
 
 # The browser test is one ctest test, not one per case: its cases share the
 # three directories it makes and one browser. Reported as skipped (with the
@@ -18,7 +18,7 @@ add_test(NAME html_report_browser_test COMMAND html_report_browser_test)
 set_tests_properties(html_report_browser_test PROPERTIES LABELS e2e TIMEOUT 300
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
-foreach(target html_report_command_test html_report_browser_test)
+foreach(target html_report_browser_test)
   target_compile_definitions(${target} PRIVATE
     WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
     WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,14 +1,8 @@
 # The scenario loader: valid files, include and --set semantics, round trips,
 # the corpus of malformed files (malformed/NAME.yaml, each with the exact
 # message it must get in NAME.expected), and `wiper validate`.
-file(GLOB scenario_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-list(FILTER scenario_tests EXCLUDE REGEX "validate_command_test\\.cc$")
-foreach(source ${scenario_tests})
-  get_filename_component(stem ${source} NAME_WE)
-  wiper_add_test(scenario_${stem} LABEL unit SOURCES ${source} LIBS wiper_scenario)
-  target_compile_definitions(scenario_${stem} PRIVATE
-    WIPER_SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-endforeach()
+wiper_add_test_folder(PREFIX scenario LABEL unit LIBS wiper_scenario EXCLUDE validate_command_test
+  DEFINITIONS WIPER_SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The validate subcommand, on a CLI11 app of its own (main.cc need not know it).
 wiper_add_test(scenario_validate_command_test LABEL unit
