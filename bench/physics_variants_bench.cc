@@ -2,22 +2,25 @@
 // with sliding edges and the ball on its paddle, full and ideal modes, plates on
 // a sinusoid, the contact scan, impact refinement and lost checks every step),
 // and a bare Bullet world of the same bodies and solver settings stepped in the
-// same run, for the ratio of our step to Bullet's own.
+// same run through the same throws (the servo's forces replayed), for the
+// ratio of our step to Bullet's own.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <numbers>
+#include <vector>
 
 #include "analytic/ball_orbits.h"
-#include "physics_variants/ball_physics_plant.h"
-#include "physics_variants/square_wedge_physics_plant.h"
+#include "physics/ball_physics_plant.h"
+#include "physics/refining_world.h"
+#include "physics/square_wedge_physics_plant.h"
 
 namespace {
 
 using namespace wiper;
-using namespace wiper::physics_variants;
+using namespace wiper::physics;
 
 constexpr double kStep = 1e-3;
 
@@ -125,22 +128,44 @@ void BM_SquareWedgeIdeal(benchmark::State& state) {
   run_plant(state, [] { return make_square_wedge_physics_plant(wedge_config(physics::PhysicsMode::kIdeal)); },
             wedge_command);
 }
-// The bare worlds bounce their object elastically off plates on stands, so
-// that, like the juggles, they have a contact only around the impacts (an
-// inelastic bare world would come to rest on a plate and pay for a contact
-// every step).
-void BM_SquareWedgeBareBullet(benchmark::State& state) {
-  SquareWedgePhysicsConfig config = wedge_config(physics::PhysicsMode::kFull);
-  config.contact.restitution = 1.0;
-  BarePlateWorld world(square_wedge_world_model(config), square_wedge_world_start(config),
-                       {config.edges[0].position, config.edges[1].position});
+// The bare worlds: the same bodies, made by the same code, from the same
+// start, each plate given at each step the force the full world's servo
+// applied then (recorded in an untimed run of the world, until it loses its
+// object or for 20 s), nothing of ours; replayed from the start again at the
+// recording's end.
+using Forces = std::vector<std::array<double, 2>>;
+Forces record_forces(RefiningWorld world, ArmCommand (*command)(double)) {
+  Forces forces;
+  std::vector<ImpactRecord> impacts;
+  while (world.lost_reason().empty() && forces.size() < 20000) {
+    const double t = world.time_s();
+    world.step(command(t), t, impacts);
+    forces.push_back({world.edge_effort(0), world.edge_effort(1)});
+  }
+  return forces;
+}
+void run_bare(benchmark::State& state, const std::function<BareWorld()>& make, const Forces& forces) {
+  BareWorld world = make();
   long steps = 0;
+  std::size_t k = 0;
   for (auto _ : state) {
-    world.step();
+    if (k == forces.size()) {
+      world = make();
+      k = 0;
+    }
+    world.step(forces[k]);
+    ++k;
     ++steps;
   }
   state.counters["real_time_factor"] =
       benchmark::Counter(static_cast<double>(steps) * kStep, benchmark::Counter::kIsRate);
+}
+void BM_SquareWedgeBareBullet(benchmark::State& state) {
+  const SquareWedgePhysicsConfig config = wedge_config(physics::PhysicsMode::kFull);
+  const PlateWorldModel model = square_wedge_world_model(config);
+  const ObjectState start = square_wedge_world_start(config);
+  const Forces forces = record_forces(RefiningWorld(model, config.t0_s, start, config.edges), wedge_command);
+  run_bare(state, [&] { return BareWorld(model, start, config.edges); }, forces);
 }
 void BM_BallFull(benchmark::State& state) {
   run_plant(state, [] { return make_ball_physics_plant(ball_config(physics::PhysicsMode::kFull)); }, ball_command);
@@ -149,18 +174,12 @@ void BM_BallIdeal(benchmark::State& state) {
   run_plant(state, [] { return make_ball_physics_plant(ball_config(physics::PhysicsMode::kIdeal)); }, ball_command);
 }
 void BM_BallBareBullet(benchmark::State& state) {
-  BallPhysicsConfig config = ball_config(physics::PhysicsMode::kFull);
-  config.restitution = 1.0;
-  BarePlateWorld world(ball_world_model(config),
-                       ObjectState{{0.0, config.ball_height_m}, {0.0, config.ball_velocity_mps}, 0.0},
-                       {config.paddle_start.position, 0.0});
-  long steps = 0;
-  for (auto _ : state) {
-    world.step();
-    ++steps;
-  }
-  state.counters["real_time_factor"] =
-      benchmark::Counter(static_cast<double>(steps) * kStep, benchmark::Counter::kIsRate);
+  const BallPhysicsConfig config = ball_config(physics::PhysicsMode::kFull);
+  const PlateWorldModel model = ball_world_model(config);
+  const ObjectState start{{0.0, config.ball_height_m}, {0.0, config.ball_velocity_mps}, 0.0};
+  const std::array<ArmSample, 2> paddle{config.paddle_start, ArmSample{}};
+  const Forces forces = record_forces(RefiningWorld(model, config.t0_s, start, paddle), ball_command);
+  run_bare(state, [&] { return BareWorld(model, start, paddle); }, forces);
 }
 BENCHMARK(BM_SquareWedgeFull);
 BENCHMARK(BM_SquareWedgeIdeal);

@@ -17,8 +17,12 @@ endfunction()
 # libraries it links, and nothing else, so a header outside that set is a
 # compile error, not a convention (tests/barrier). The folder is the current
 # source directory relative to src/ (or to the project root for render/).
-# PUBLIC for libraries, PRIVATE for programs.
+# PUBLIC for libraries, PRIVATE for programs. `INTERNAL <subfolder>` stages
+# that subfolder's headers (<folder>/<subfolder>/<name>.h) in a second root,
+# build/include/<target>-internal/, seen by the target's own sources only: the
+# headers that must not leave the library (Bullet types, for instance).
 function(wiper_include_root target scope)
+  cmake_parse_arguments(ARG "" "INTERNAL" "" ${ARGN})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   if(folder MATCHES "^\\.\\.")
     file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -33,4 +37,15 @@ function(wiper_include_root target scope)
     file(CREATE_LINK ${header} ${root}/${folder}/${name} SYMBOLIC)
   endforeach()
   target_include_directories(${target} ${scope} ${root})
+  if(ARG_INTERNAL)
+    set(internal_root ${PROJECT_BINARY_DIR}/include/${target}-internal)
+    file(REMOVE_RECURSE ${internal_root})
+    file(MAKE_DIRECTORY ${internal_root}/${folder}/${ARG_INTERNAL})
+    file(GLOB internal_headers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_INTERNAL}/*.h)
+    foreach(header ${internal_headers})
+      get_filename_component(name ${header} NAME)
+      file(CREATE_LINK ${header} ${internal_root}/${folder}/${ARG_INTERNAL}/${name} SYMBOLIC)
+    endforeach()
+    target_include_directories(${target} PRIVATE ${internal_root})
+  endif()
 endfunction()

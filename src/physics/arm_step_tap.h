@@ -22,8 +22,8 @@ struct ArmStepSample {
   double t_s = 0;
   std::array<double, 2> rate_radps{};
   std::array<double, 2> acceleration_radps2{};
-  // What the motor and the arm's weight alone gave it (PhysicsWorld::
-  // arm_drive_acceleration; NaN where unknown): the reference against which
+  // What the motor and the arm's weight alone gave it (RefiningWorld::
+  // edge_drive_acceleration; NaN where unknown): the reference against which
   // an impact's kick stands out.
   std::array<double, 2> drive_acceleration_radps2{};
 };

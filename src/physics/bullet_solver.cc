@@ -1,4 +1,4 @@
-#include "physics/bullet_solver.h"
+#include "physics/internal/bullet_solver.h"
 
 namespace wiper::physics {
 

@@ -1,4 +1,4 @@
-#include "physics/command_segment.h"
+#include "physics/internal/command_segment.h"
 
 #include <cstddef>
 

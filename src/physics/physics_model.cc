@@ -1,19 +1,40 @@
 #include "physics/physics_model.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "core/parameter_error.h"
+#include "physics/internal/spec_checks.h"
 
 namespace wiper::physics {
 
-namespace {
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-void require_non_negative(const char* name, double value, const char* unit) {
+void require_non_negative(const std::string& name, double value, const char* unit) {
   require_in_range(name, value, 0.0, INFINITY, Bound::kClosed, Bound::kOpen, unit);
 }
-}  // namespace
+
+void require_finite(const std::string& name, double value, const char* unit) {
+  require_in_range(name, value, -INFINITY, INFINITY, Bound::kOpen, Bound::kOpen, unit);
+}
+
+void validate_step(double step_s) { require_in_range("step", step_s, 0.0, 0.01, Bound::kOpen, Bound::kClosed, "s"); }
+
+void validate_table(const TableSpec& table) {
+  require_in_range("table.incline", table.incline_rad * kDegPerRad, 0.0, 90.0, Bound::kClosed, Bound::kOpen, "deg");
+  require_non_negative("table.g", table.g_mps2, "m/s^2");
+  require_non_negative("table.drag", table.drag_per_s, "1/s");
+}
+
+void validate_puck(const PuckSpec& puck) {
+  require_positive("puck.mass", puck.mass_kg, "kg");
+  require_positive("puck.radius", puck.radius_m, "m");
+  require_positive("puck.thickness", puck.thickness_m, "m");
+  require_non_negative("puck.inertia", puck.inertia_kgm2, "kg m^2");
+}
+
+void validate_contact(const ContactSpec& contact) {
+  require_in_range("contact.restitution", contact.restitution, 0.0, 1.0, Bound::kClosed, Bound::kClosed);
+  require_non_negative("contact.friction", contact.friction, "");
+}
+
 
 double PuckSpec::effective_inertia_kgm2() const {
   return inertia_kgm2 > 0 ? inertia_kgm2 : 0.5 * mass_kg * radius_m * radius_m;
@@ -34,16 +55,10 @@ double PhysicsModel::arm_pivot_inertia_kgm2() const {
 
 void PhysicsModel::validate() const {
   require_in_range("theta", theta_rad * kDegPerRad, 0.0, 90.0, Bound::kOpen, Bound::kOpen, "deg");
-  require_in_range("table.incline", table.incline_rad * kDegPerRad, 0.0, 90.0, Bound::kClosed,
-                   Bound::kOpen, "deg");
-  require_in_range("step", step_s, 0.0, 0.01, Bound::kOpen, Bound::kClosed, "s");
+  validate_step(step_s);
+  validate_table(table);
   require_non_negative("pivot_separation", pivot_separation_m, "m");
-  require_non_negative("table.g", table.g_mps2, "m/s^2");
-  require_non_negative("table.drag", table.drag_per_s, "1/s");
-  require_positive("puck.mass", puck.mass_kg, "kg");
-  require_positive("puck.radius", puck.radius_m, "m");
-  require_positive("puck.thickness", puck.thickness_m, "m");
-  require_non_negative("puck.inertia", puck.inertia_kgm2, "kg m^2");
+  validate_puck(puck);
   require_positive("arm.length", arm.length_m, "m");
   require_positive("arm.width", arm.width_m, "m");
   require_positive("arm.height", arm.height_m, "m");
@@ -55,9 +70,7 @@ void PhysicsModel::validate() const {
   require_positive("motor.torque_limit", motor.torque_limit_Nm, "N m");
   require_positive("motor.speed_limit", motor.speed_limit_radps, "rad/s");
   require_non_negative("motor.rotor_inertia", motor.rotor_inertia_kgm2, "kg m^2");
-  require_in_range("contact.restitution", contact.restitution, 0.0, 1.0, Bound::kClosed,
-                   Bound::kClosed);
-  require_non_negative("contact.friction", contact.friction, "");
+  validate_contact(contact);
 }
 
 }  // namespace wiper::physics

@@ -13,7 +13,7 @@
 #include "core/parameter_error.h"
 #include "core/units.h"
 #include "physics/physics_plant.h"
-#include "physics_variants/variant_plants.h"
+#include "physics/variant_plants.h"
 
 namespace wiper::runner {
 
@@ -187,7 +187,7 @@ std::unique_ptr<Plant> wiper_physics(const Scenario& s, controllers::Controller*
 std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Controller* controller) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the square wedge starts from a throw");
-  physics_variants::SquareWedgePhysicsConfig config;
+  physics::SquareWedgePhysicsConfig config;
   config.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
   config.step_s = s.controller.tick_s;
   config.table.incline_rad = s.plant.incline_rad;
@@ -206,7 +206,7 @@ std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Cont
   config.edge_min_m = s.plant.arm_min;
   config.edge_max_m = s.plant.arm_max;
   config.edges = arms_start(s, config.t0_s, controller);
-  return physics_variants::make_square_wedge_physics_plant(config);
+  return physics::make_square_wedge_physics_plant(config);
 }
 
 // The throw's height is the ball's lowest point above the paddle's rest, as
@@ -214,7 +214,7 @@ std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, controllers::Cont
 std::unique_ptr<Plant> ball_physics(const Scenario& s, controllers::Controller* controller) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the physics ball starts from a throw");
-  physics_variants::BallPhysicsConfig config;
+  physics::BallPhysicsConfig config;
   config.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
   config.step_s = s.controller.tick_s;
   config.g_mps2 = s.plant.g_mps2;
@@ -226,7 +226,7 @@ std::unique_ptr<Plant> ball_physics(const Scenario& s, controllers::Controller* 
   config.paddle_min_m = s.plant.arm_min;
   config.paddle_max_m = s.plant.arm_max;
   config.paddle_start = arms_start(s, config.t0_s, controller)[0];
-  return physics_variants::make_ball_physics_plant(config);
+  return physics::make_ball_physics_plant(config);
 }
 
 }  // namespace

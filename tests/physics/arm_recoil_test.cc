@@ -13,7 +13,7 @@
 #include <cstdio>
 
 #include "physics/arm_geometry.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::physics {
 namespace {
@@ -30,13 +30,13 @@ Recoil hit(PhysicsModel model, double speed, double r) {
   const ArmPose pose = arm_pose(model, 0, 0.0, 0.0);
   const Eigen::Vector2d start =
       pose.pivot + r * pose.direction + (model.puck.radius_m + 0.4 * speed * model.step_s) * pose.normal;
-  PhysicsWorld world(model, 0.0, {start, -speed * pose.normal, 0}, {});
+  RefiningWorld world(model, 0.0, {start, -speed * pose.normal, 0}, {});
   std::vector<ImpactRecord> impacts;
   while (impacts.empty() && world.time_s() < 0.1) world.step(ArmCommand{}, world.time_s(), impacts);
   EXPECT_EQ(impacts.size(), 1u);
   if (impacts.empty()) return {};
   const double after = impacts[0].after.velocity.dot(pose.normal);
-  return {after / speed, world.arm(0).velocity, model.puck.mass_kg * (after + speed)};
+  return {after / speed, world.edge(0).velocity, model.puck.mass_kg * (after + speed)};
 }
 
 double two_body_e(const PhysicsModel& model, double r) {

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/parameter_error.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::physics {
 namespace {
@@ -15,7 +15,7 @@ ArmCommand hold() { return ArmCommand{}; }
 TEST(Flight, MatchesTheParabolaWithTheHalfStepFix) {
   PhysicsModel model;  // 15 deg table, 1 kHz
   const ObjectState start{{0.0, 0.25}, {0.1, 1.2}, 0.0};
-  PhysicsWorld world(model, 0.0, start, {});
+  RefiningWorld world(model, 0.0, start, {});
   std::vector<ImpactRecord> impacts;
   const double g = model.plane_gravity_mps2();
   double worst = 0;
@@ -23,14 +23,14 @@ TEST(Flight, MatchesTheParabolaWithTheHalfStepFix) {
     world.step(hold(), 0.0, impacts);
     const double t = world.time_s();
     const Eigen::Vector2d exact = start.position + start.velocity * t + Eigen::Vector2d(0, -g * t * t / 2);
-    worst = std::max(worst, (world.puck().position - exact).norm());
+    worst = std::max(worst, (world.object().position - exact).norm());
   }
   std::printf("free flight: worst position error over 1 s %.3g m\n", worst);
   // The bias without the half-step fix would be 1.27 mm after 1 s.
   EXPECT_LT(worst, 1e-4);
   EXPECT_LT(worst, 1e-9);
   EXPECT_TRUE(impacts.empty());
-  EXPECT_NEAR(world.puck().velocity.y(), 1.2 - g * 1.0, 1e-9);
+  EXPECT_NEAR(world.object().velocity.y(), 1.2 - g * 1.0, 1e-9);
 }
 
 TEST(Model, RefusesImpossiblePhysics) {
@@ -47,7 +47,7 @@ TEST(Model, RefusesImpossiblePhysics) {
   model = {};
   model.motor.servo_gain_per_s = 600;  // Kp dt = 0.6
   EXPECT_THROW(model.validate(), ParameterError);
-  EXPECT_THROW(PhysicsWorld(model, 0, {}, {}), ParameterError);
+  EXPECT_THROW(RefiningWorld(model, 0, {}, {}), ParameterError);
 }
 
 }  // namespace

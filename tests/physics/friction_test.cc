@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "physics/arm_geometry.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::physics {
 namespace {
@@ -37,7 +37,7 @@ void check(double mu, double vt) {
   const double r = model.puck.radius_m, vn = 1.0;
   const Eigen::Vector2d start = pose.pivot + 0.3 * pose.direction + (r + 0.0005) * pose.normal;
   const Eigen::Vector2d v = -vn * pose.normal + vt * pose.direction;
-  PhysicsWorld world(model, 0.0, {start, v, 0.0}, {});
+  RefiningWorld world(model, 0.0, {start, v, 0.0}, {});
   std::vector<ImpactRecord> impacts;
   for (int k = 0; k < 20; ++k) world.step(ArmCommand{}, world.time_s(), impacts);
   ASSERT_EQ(impacts.size(), 1u);

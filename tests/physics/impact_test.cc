@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "physics/arm_geometry.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::physics {
 namespace {
@@ -22,7 +22,7 @@ Shot shoot(PhysicsModel model, double speed_mps, double rate_radps, double gap_m
   const double r = model.puck.radius_m;
   const Eigen::Vector2d start = pose.pivot + 0.3 * pose.direction + (r + gap_m) * pose.normal;
   const ObjectState puck{start, -speed_mps * pose.normal, 0.0};
-  PhysicsWorld world(model, 0.0, puck, {ArmSample{0.0, rate_radps}, ArmSample{0.0, 0.0}});
+  RefiningWorld world(model, 0.0, puck, {ArmSample{0.0, rate_radps}, ArmSample{0.0, 0.0}});
   Shot shot;
   const Eigen::Vector2d a(0, -model.plane_gravity_mps2());
   // The exact instant: bisection on the gap along the parabola, the arm at rate.

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "physics/arm_geometry.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::physics {
 namespace {
@@ -31,14 +31,14 @@ TEST(Motor, TracksTheSinusoidAndRecoversFromAnImpact) {
             model.motor.torque_limit_Nm);
   const ArmSample start{0.0, kAmplitude * kOmega};  // at mu_dot(0): no saturation
   // The puck is thrown up the table, out of the arms' reach.
-  PhysicsWorld world(model, 0.0, {{0.0, 0.4}, {0, 30}, 0}, {start, start});
+  RefiningWorld world(model, 0.0, {{0.0, 0.4}, {0, 30}, 0}, {start, start});
   std::vector<ImpactRecord> impacts;
   double sum2 = 0;
   int n = 0;
   for (int k = 0; k < 2000; ++k) {
     const double t = world.time_s();
     world.step(sinusoid(t), t, impacts);
-    const double error = world.arm(0).position - sinusoid(world.time_s()).arms[0].position;
+    const double error = world.edge(0).position - sinusoid(world.time_s()).arms[0].position;
     sum2 += error * error;
     ++n;
   }
@@ -54,12 +54,12 @@ TEST(Motor, DeviationAndRecoveryAfterATwoMetrePerSecondImpact) {
   const ArmPose pose = arm_pose(model, 0, 0.0, 0.0);
   // 0.9 m out: the orbit's impact distance (open_loop_orbit_test.cc).
   const Eigen::Vector2d start = pose.pivot + 0.9 * pose.direction + (model.puck.radius_m + 0.004) * pose.normal;
-  PhysicsWorld world(model, 0.0, {start, -2.0 * pose.normal, 0}, {});
+  RefiningWorld world(model, 0.0, {start, -2.0 * pose.normal, 0}, {});
   std::vector<ImpactRecord> impacts;
   double worst = 0, recovered_s = -1;
   for (int k = 0; k < 300; ++k) {
     world.step(ArmCommand{}, world.time_s(), impacts);
-    const double error = std::abs(world.arm(0).position);
+    const double error = std::abs(world.edge(0).position);
     worst = std::max(worst, error);
     if (!impacts.empty() && error > 1e-5) recovered_s = -1;
     else if (!impacts.empty() && recovered_s < 0) recovered_s = world.time_s() - impacts[0].truth.t_s;

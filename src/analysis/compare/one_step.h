@@ -17,7 +17,7 @@
 
 #include "analytic/planar_model.h"
 #include "analytic/wedge_map.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::compare {
 

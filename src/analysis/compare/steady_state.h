@@ -10,7 +10,7 @@
 
 #include "analysis/compare/compare_setup.h"
 #include "analytic/planar_model.h"
-#include "physics/physics_world.h"
+#include "physics/refining_world.h"
 
 namespace wiper::compare {
 
