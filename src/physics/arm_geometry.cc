@@ -1,7 +1,8 @@
 #include "physics/arm_geometry.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "core/units.h"
 
 namespace wiper::physics {
 
@@ -17,11 +18,11 @@ Eigen::Vector2d pivot_of(const PhysicsModel& model, int arm) {
 }
 
 double yaw_of(const PhysicsModel& model, int arm, double mu_rad) {
-  return std::numbers::pi / 2 - sign_of(arm) * (model.theta_rad - mu_rad);
+  return kPi / 2 - sign_of(arm) * (model.theta_rad - mu_rad);
 }
 
 double mu_of_yaw(const PhysicsModel& model, int arm, double yaw_rad) {
-  return model.theta_rad - sign_of(arm) * (std::numbers::pi / 2 - yaw_rad);
+  return model.theta_rad - sign_of(arm) * (kPi / 2 - yaw_rad);
 }
 
 ArmPose arm_pose(const PhysicsModel& model, int arm, double mu_rad, double mu_dot_radps) {
