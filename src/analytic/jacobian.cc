@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/enum_names.h"
+
 namespace wiper::analytic {
 
 Eigen::MatrixXd finite_difference_jacobian(const VectorMap& f, const Eigen::VectorXd& x,
@@ -23,12 +25,7 @@ Eigen::MatrixXd finite_difference_jacobian(const VectorMap& f, const Eigen::Vect
 }
 
 const char* to_string(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::kExponentiallyStable: return "stable";
-    case Verdict::kMarginal: return "marginal";
-    case Verdict::kUnstable: return "unstable";
-  }
-  return "?";
+  return enum_name<Verdict::kUnstable>(verdict, {"stable", "marginal", "unstable"});
 }
 
 Spectrum analyse_spectrum(const Eigen::MatrixXd& jacobian, double unit_circle_tolerance) {

@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "core/enum_names.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 
@@ -10,14 +11,7 @@ namespace wiper::cli {
 bool is_ball(ModelKind kind) { return kind == ModelKind::kBall || kind == ModelKind::kBallMap; }
 
 const char* to_string(ModelKind kind) {
-  switch (kind) {
-    case ModelKind::kRotational: return "rotational";
-    case ModelKind::kLinear: return "linear";
-    case ModelKind::kBall: return "ball";
-    case ModelKind::kBallMap: return "ball-map";
-    case ModelKind::kPlanar: return "planar";
-  }
-  return "?";
+  return enum_name<ModelKind::kPlanar>(kind, {"rotational", "linear", "ball", "ball-map", "planar"});
 }
 
 double ModelOptions::gravity() const {

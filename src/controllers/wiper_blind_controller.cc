@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/enum_names.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 
@@ -75,12 +76,7 @@ void require_nominal_impact_position(const std::string& controller,
 }
 
 const char* to_string(WiperMode mode) {
-  switch (mode) {
-    case WiperMode::kOpenLoop: return "open-loop";
-    case WiperMode::kClosedLoop: return "closed-loop";
-    case WiperMode::kFallback: return "fallback";
-  }
-  return "?";
+  return enum_name<WiperMode::kFallback>(mode, {"open-loop", "closed-loop", "fallback"});
 }
 
 void WiperBlindController::reset(const PlantConstants& constants, double /*t0_s*/) {

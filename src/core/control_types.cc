@@ -2,15 +2,12 @@
 
 #include <cmath>
 
+#include "core/enum_names.h"
+
 namespace wiper {
 
 const char* to_string(PlantKind kind) {
-  switch (kind) {
-    case PlantKind::kBall: return "ball";
-    case PlantKind::kSquareWedge: return "square-wedge";
-    case PlantKind::kWiper: return "wiper";
-  }
-  return "?";
+  return enum_name<PlantKind::kWiper>(kind, {"ball", "square-wedge", "wiper"});
 }
 
 bool is_finite(const ArmCommand& command, int arm_count) {

@@ -49,27 +49,27 @@ AccelerometerSensor::AccelerometerSensor(const AccelerometerSensorModel& model, 
     throw ParameterError("accelerometer.arm_count", format_number(arm_count), "1 or 2");
 }
 
-void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps) {
+bool AccelerometerSensor::take_rate(double t_s, int arm, double rate_radps, double& acceleration_radps2) {
   ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
   const bool differentiable = f.has_rate && t_s > f.rate_t_s;
-  const double dt = t_s - f.rate_t_s, previous = f.rate;
+  if (differentiable) acceleration_radps2 = (rate_radps - f.rate) / (t_s - f.rate_t_s);
   f.has_rate = true;
   f.rate_t_s = t_s;
   f.rate = rate_radps;
-  if (differentiable) sample_acceleration(t_s, arm, (rate_radps - previous) / dt);
+  return differentiable;
+}
+
+void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps) {
+  double acceleration = 0;
+  if (take_rate(t_s, arm, rate_radps, acceleration)) sample_acceleration(t_s, arm, acceleration);
 }
 
 void AccelerometerSensor::sample_rate(double t_s, int arm, double rate_radps,
                                       double drive_acceleration_radps2) {
   if (std::isnan(drive_acceleration_radps2)) return sample_rate(t_s, arm, rate_radps);
-  ArmFilter& f = arms_[static_cast<std::size_t>(arm)];
-  const bool differentiable = f.has_rate && t_s > f.rate_t_s;
-  const double dt = t_s - f.rate_t_s, previous = f.rate;
-  f.has_rate = true;
-  f.rate_t_s = t_s;
-  f.rate = rate_radps;
-  if (differentiable)
-    test_residual(t_s, arm, (rate_radps - previous) / dt + noise() - drive_acceleration_radps2);
+  double acceleration = 0;
+  if (take_rate(t_s, arm, rate_radps, acceleration))
+    test_residual(t_s, arm, acceleration + noise() - drive_acceleration_radps2);
 }
 
 double AccelerometerSensor::noise() {
@@ -146,12 +146,6 @@ void AccelerometerSensor::observe(double, const std::vector<TrueImpact>& impacts
 void AccelerometerSensor::collect(double t_s, std::vector<Detection>& ready) {
   false_detections_.emit_until(t_s, random_, queue_);
   queue_.take_ready(t_s, ready);
-}
-
-void AccelerometerSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
-  std::vector<Detection> detections;
-  collect(t_s, detections);
-  append_events(detections, ready);
 }
 
 }  // namespace wiper::sensors

@@ -98,8 +98,9 @@ class AccelerometerSensor final : public Sensor {
   void sample_rate(double t_s, int arm, double rate_radps, double drive_acceleration_radps2);
   // The arm's measured angular acceleration at t_s.
   void sample_acceleration(double t_s, int arm, double acceleration_radps2);
-  // Appends, in time order, the detections available by t_s (spurious included).
-  void collect(double t_s, std::vector<ImpactEvent>& ready);
+  // Appends, in time order, the events of the detections available by t_s
+  // (spurious included).
+  using Sensor::collect;
 
   // Diagnostics: threshold crossings so far (reported or missed), and the
   // largest |residual| (high-pass, or measured minus drive) of each arm so
@@ -132,6 +133,9 @@ class AccelerometerSensor final : public Sensor {
   DetectionQueue queue_;
   int crossings_ = 0;
   void detect(double t_s, int arm);
+  // Takes the arm's rate sample; true, with the difference quotient since its
+  // previous sample, when there was one strictly earlier.
+  bool take_rate(double t_s, int arm, double rate_radps, double& acceleration_radps2);
   void test_residual(double t_s, int arm, double residual_radps2);
   double noise();
   int attribute(double t_s, int arm);

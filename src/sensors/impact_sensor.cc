@@ -42,10 +42,4 @@ void ImpactSensor::collect(double t_s, std::vector<Detection>& ready) {
   queue_.take_ready(t_s, ready);
 }
 
-void ImpactSensor::collect(double t_s, std::vector<ImpactEvent>& ready) {
-  std::vector<Detection> detections;
-  collect(t_s, detections);
-  append_events(detections, ready);
-}
-
 }  // namespace wiper::sensors

@@ -36,9 +36,9 @@ class ImpactSensor final : public Sensor {
   void collect(double t_s, std::vector<Detection>& ready) override;
   // A true impact happened: schedule its detection (or drop it).
   void observe(const TrueImpact& impact);
-  // Moves to time t_s: appends, in time order, the detections that are
+  // Moves to time t_s: appends, in time order, the events of the detections
   // available by then (their report time <= t_s), spurious ones included.
-  void collect(double t_s, std::vector<ImpactEvent>& ready);
+  using Sensor::collect;
 
  private:
   ImpactSensorModel model_;

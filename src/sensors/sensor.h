@@ -53,6 +53,9 @@ class Sensor {
   // Appends, in time order, the detections available by t_s (report time
   // <= t_s), spurious ones included.
   virtual void collect(double t_s, std::vector<Detection>& ready) = 0;
+  // The same, the controller's events alone (for callers that keep no record
+  // of which true impact each reports).
+  void collect(double t_s, std::vector<ImpactEvent>& ready);
 };
 
 }  // namespace wiper::sensors

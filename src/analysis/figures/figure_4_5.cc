@@ -6,6 +6,7 @@
 
 #include "analytic/plants.h"
 #include "controllers/registry.h"
+#include "core/enum_names.h"
 #include "core/parameter_error.h"
 #include "closed_loop/closed_loop.h"
 
@@ -43,13 +44,7 @@ controllers::ControllerSpec law_spec(const Figure45Options& options, Figure45Law
 }  // namespace
 
 const char* to_string(Figure45Law law) {
-  switch (law) {
-    case Figure45Law::kBlindMirror: return "blind_mirror";
-    case Figure45Law::kGammaZero: return "gamma_0";
-    case Figure45Law::kGammaStat: return "gamma_stat";
-    case Figure45Law::kGammaDyn: return "gamma_dyn";
-  }
-  return "?";
+  return enum_name<Figure45Law::kGammaDyn>(law, {"blind_mirror", "gamma_0", "gamma_stat", "gamma_dyn"});
 }
 
 void Figure45Options::validate() const {

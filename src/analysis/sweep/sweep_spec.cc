@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/enum_names.h"
 #include "core/parameter_error.h"
 #include "scenario/reader.h"
 
@@ -178,12 +179,7 @@ MapSpec read_map(const MapReader& root, const std::vector<std::string>& varied) 
 }  // namespace
 
 const char* to_string(AnalyticRegion region) {
-  switch (region) {
-    case AnalyticRegion::kNone: return "none";
-    case AnalyticRegion::kPeriodOne: return "period-one";
-    case AnalyticRegion::kPeriodTwo: return "period-two";
-  }
-  return "?";
+  return enum_name<AnalyticRegion::kPeriodTwo>(region, {"none", "period-one", "period-two"});
 }
 
 std::string flow_text(const Node& node) {
