@@ -33,6 +33,15 @@ void copy_text(const std::string& text, char* field, std::size_t size) {
 
 namespace {
 
+constexpr const char* kNotAnException = "it threw something that is not a std::exception";
+
+// A call or a load that failed: its status and message in the reply.
+template <typename Message>
+void set_failed(Message& reply, const char* message) {
+  reply.status = Status::kFailed;
+  copy_text(message, reply.message, sizeof reply.message);
+}
+
 Reply answer(Controller& controller, const Request& request) {
   Reply reply;
   try {
@@ -43,11 +52,9 @@ Reply answer(Controller& controller, const Request& request) {
       case Call::kQuit: break;
     }
   } catch (const std::exception& error) {
-    reply.status = Status::kFailed;
-    copy_text(error.what(), reply.message, sizeof reply.message);
+    set_failed(reply, error.what());
   } catch (...) {
-    reply.status = Status::kFailed;
-    copy_text("it threw something that is not a std::exception", reply.message, sizeof reply.message);
+    set_failed(reply, kNotAnException);
   }
   return reply;
 }
@@ -66,11 +73,9 @@ void serve(int socket, const std::string& library_path, const std::map<std::stri
     copy_text(error.allowed(), loaded.allowed, sizeof loaded.allowed);
     copy_text(error.what(), loaded.message, sizeof loaded.message);
   } catch (const std::exception& error) {
-    loaded.status = Status::kFailed;
-    copy_text(error.what(), loaded.message, sizeof loaded.message);
+    set_failed(loaded, error.what());
   } catch (...) {
-    loaded.status = Status::kFailed;
-    copy_text("it threw something that is not a std::exception", loaded.message, sizeof loaded.message);
+    set_failed(loaded, kNotAnException);
   }
   if (!send_all(socket, &loaded, sizeof loaded) || !controller) ::_exit(0);
   Request request;

@@ -180,20 +180,27 @@ std::unique_ptr<physics::PhysicsPlant> build_wiper_physics_plant(const Scenario&
 
 namespace {
 
+// What a scenario's plant section gives every Bullet plant with a puck alike:
+// the mode, the table, the puck and the contact.
+template <typename Config>
+void set_puck_plant(const scenario::PlantSpec& plant, Config& config) {
+  config.mode = plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
+  config.table.incline_rad = plant.incline_rad;
+  config.table.g_mps2 = plant.gravity_mps2;
+  config.puck.radius_m = plant.puck_radius_m;
+  config.puck.mass_kg = plant.puck_mass_kg;
+  config.puck.thickness_m = plant.puck_thickness_m;
+  config.contact.restitution = plant.restitution;
+  config.contact.friction = plant.friction;
+}
+
 std::unique_ptr<Plant> square_wedge_physics(const Scenario& s, const ArmCommand* first) {
   if (s.initial.kind != InitialKind::kThrow)
     throw ParameterError("initial", "orbit", "throw", "the square wedge starts from a throw");
   physics::SquareWedgePhysicsConfig config;
-  config.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
+  set_puck_plant(s.plant, config);
   config.step_s = s.controller.tick_s;
-  config.table.incline_rad = s.plant.incline_rad;
-  config.table.g_mps2 = s.plant.gravity_mps2;
-  config.puck.radius_m = s.plant.puck_radius_m;
-  config.puck.mass_kg = s.plant.puck_mass_kg;
-  config.puck.thickness_m = s.plant.puck_thickness_m;
   config.edge.mass_kg = s.plant.arm_mass_kg;
-  config.contact.restitution = s.plant.restitution;
-  config.contact.friction = s.plant.friction;
   config.t0_s = s.initial.time_s;
   const auto p = pair_of(s.initial.position_m, "initial.throw.position_m");
   const auto v = pair_of(s.initial.velocity_mps, "initial.throw.velocity_mps");
@@ -229,18 +236,11 @@ std::unique_ptr<Plant> ball_physics(const Scenario& s, const ArmCommand* first) 
 
 physics::PhysicsModel physics_model(const Scenario& s) {
   physics::PhysicsModel model;
+  set_puck_plant(s.plant, model);
   model.theta_rad = s.plant.theta_rad;
   model.pivot_separation_m = s.plant.pivot_separation_m;
-  model.table.incline_rad = s.plant.incline_rad;
-  model.table.g_mps2 = s.plant.gravity_mps2;
-  model.puck.radius_m = s.plant.puck_radius_m;
-  model.puck.mass_kg = s.plant.puck_mass_kg;
-  model.puck.thickness_m = s.plant.puck_thickness_m;
   model.arm.mass_kg = s.plant.arm_mass_kg;
-  model.mode = s.plant.ideal_physics ? physics::PhysicsMode::kIdeal : physics::PhysicsMode::kFull;
   model.arm.length_m = s.plant.arm_length_m;
-  model.contact.restitution = s.plant.restitution;
-  model.contact.friction = s.plant.friction;
   model.motor.servo_gain_per_s = s.motors.servo_gain_per_s;
   model.motor.torque_limit_Nm = s.motors.torque_limit_nm;
   model.motor.speed_limit_radps = s.motors.speed_limit_radps;

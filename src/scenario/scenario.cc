@@ -1,37 +1,20 @@
 #include "scenario/scenario.h"
 
+#include "core/enum_names.h"
 #include "core/units.h"
 
 namespace wiper::scenario {
 
 const char* to_string(Backend backend) {
-  switch (backend) {
-    case Backend::kPhysics: return "physics";
-    case Backend::kExactPlanar: return "exact-planar";
-    case Backend::kExact: return "exact";
-    case Backend::kMap: return "map";
-  }
-  return "?";
+  return enum_name<Backend::kMap>(backend, {"physics", "exact-planar", "exact", "map"});
 }
 
 const char* to_string(OutputItem item) {
-  switch (item) {
-    case OutputItem::kImpacts: return "impacts";
-    case OutputItem::kDetections: return "detections";
-    case OutputItem::kTrajectory: return "trajectory";
-    case OutputItem::kSummary: return "summary";
-    case OutputItem::kFigures: return "figures";
-    case OutputItem::kVideo: return "video";
-  }
-  return "?";
+  return enum_name<OutputItem::kVideo>(item, {"impacts", "detections", "trajectory", "summary", "figures", "video"});
 }
 
 const char* to_string(SensorKind kind) {
-  switch (kind) {
-    case SensorKind::kContact: return "contact";
-    case SensorKind::kAccelerometer: return "accelerometer";
-  }
-  return "?";
+  return enum_name<SensorKind::kAccelerometer>(kind, {"contact", "accelerometer"});
 }
 
 namespace {
