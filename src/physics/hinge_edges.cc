@@ -206,7 +206,6 @@ Eigen::Vector3d bullet_gravity(const PhysicsModel& m) {
   return {0, -g * std::sin(incline), -g * std::cos(incline)};
 }
 
-// The Wiper machine's lost checks (RefiningWorld::LostCheck).
 std::string wiper_lost_reason(const PhysicsModel& model, const RefiningWorld& world) {
   const ObjectState p = world.object();
   const double r = model.puck.radius_m;

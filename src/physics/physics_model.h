@@ -1,5 +1,5 @@
 #pragma once
-// The physical model of the Wiper machine for the Bullet world (physics_world.h):
+// The physical model of the Wiper machine for the Bullet world (refining_world.h):
 // every dimension, mass and material, in SI units with the unit in each name.
 // The defaults are the thesis's machine (Sections 5.2 and 6.2): a table inclined
 // 15 deg, pivots 10 cm apart, edges at theta = 40 deg from the vertical.

@@ -1,6 +1,6 @@
 #pragma once
-// The model of a plate world (plate_world.h): one object (a puck or a ball)
-// between plates that TRANSLATE along their own inward normals. Both variants
+// The model of a plate world (RefiningWorld with sliding edges): one object
+// (a puck or a ball) between plates that TRANSLATE along their own inward normals. Both variants
 // are such a world, in a frame chosen so that every plate's normal is a world
 // axis (the square wedge: x along the right edge's normal, y along the left's,
 // which are orthogonal at theta = 45 deg; the ball: y up). A plate then moves

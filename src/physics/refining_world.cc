@@ -178,8 +178,6 @@ WorldSettings settings_of(const PlateWorldModel& m) {
 }
 }  // namespace
 
-std::string wiper_lost_reason(const PhysicsModel& model, const RefiningWorld& world);
-
 RefiningWorld::RefiningWorld(const PhysicsModel& model, double t0_s, const ObjectState& puck,
                              const std::array<ArmSample, 2>& arms)
     : impl_(std::make_unique<Impl>(make_hinged_arms(validated(model)), settings_of(model), bullet_gravity(model),

@@ -1,6 +1,6 @@
 #pragma once
 // The physics variants of the thesis's machine, behind the Plant interface
-// (core/plant.h), built from plain config structs:
+// (plant/plant.h), built from plain config structs:
 //
 //   square wedge   theta = 45 deg, the two edges plates that TRANSLATE along
 //                  their inward normals (Fig. 5.4, Sections 5.2 and 7.2); the

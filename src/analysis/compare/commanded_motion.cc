@@ -26,7 +26,7 @@ analytic::MotionSample CommandedMotion::at(double t_s) const {
   const std::size_t tick = log_->tick_at(t_s);
   const ArmSetpoint& s = log_->command(tick).arms[static_cast<std::size_t>(arm_)];
   const double tau = t_s - log_->start_of(tick);
-  // The same quadratic the plant's arms follow (physics_world.h).
+  // The same quadratic the plant's arms follow (physics/refining_world.h).
   return {s.position + s.velocity * tau + s.acceleration * tau * tau / 2,
           s.velocity + s.acceleration * tau, s.acceleration};
 }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <string>
 
 #include "core/control_types.h"
 #include "physics/internal/bullet_world.h"
@@ -80,5 +81,9 @@ std::unique_ptr<Edges> make_sliding_plates(const PlateWorldModel& model);
 ObjectBody object_body(const PhysicsModel& model);
 ObjectBody object_body(const PlateWorldModel& model);
 Eigen::Vector3d bullet_gravity(const PhysicsModel& model);
+
+// The Wiper machine's lost checks (RefiningWorld::LostCheck): the puck below
+// the pivots, over an arm's tip, past a pivot or through an arm.
+std::string wiper_lost_reason(const PhysicsModel& model, const RefiningWorld& world);
 
 }  // namespace wiper::physics
