@@ -39,18 +39,8 @@ BallPhysicsPlant::BallPhysicsPlant(const BallPhysicsConfig& config)
       config_(config) {}
 
 PlantConstants BallPhysicsPlant::nominal_constants() const {
-  PlantConstants constants;
-  constants.kind = PlantKind::kBall;
-  constants.arm_count = 1;
-  constants.g_mps2 = config_.g_mps2;
-  constants.restitution = config_.restitution;
-  constants.theta_rad = 0.0;
-  constants.pivot_separation_m = 0.0;
-  constants.arm_length_m = config_.paddle.length_m;
-  constants.arm_min = {config_.paddle_min_m, config_.paddle_min_m};
-  constants.arm_max = {config_.paddle_max_m, config_.paddle_max_m};
-  constants.tick_s = config_.step_s;
-  return constants;
+  return constants(PlantKind::kBall, config_.g_mps2, config_.restitution, 0.0, 0.0, config_.paddle.length_m,
+                   config_.paddle_min_m, config_.paddle_max_m);
 }
 
 void BallPhysicsPlant::to_plant(ImpactRecord& impact) const {

@@ -19,6 +19,23 @@ ArmMeasurement RefiningPlant::measure_arms() const {
   return measurement;
 }
 
+PlantConstants RefiningPlant::constants(PlantKind kind, double g_mps2, double restitution, double theta_rad,
+                                        double pivot_separation_m, double arm_length_m, double arm_min,
+                                        double arm_max) const {
+  PlantConstants c;
+  c.kind = kind;
+  c.arm_count = world_.edge_count();
+  c.g_mps2 = g_mps2;
+  c.restitution = restitution;
+  c.theta_rad = theta_rad;
+  c.pivot_separation_m = pivot_separation_m;
+  c.arm_length_m = arm_length_m;
+  c.arm_min = {arm_min, arm_min};
+  c.arm_max = {arm_max, arm_max};
+  c.tick_s = world_.step_s();
+  return c;
+}
+
 PlantSnapshot RefiningPlant::snapshot() const {
   const ObjectState p = to_plant(world_.object());
   PlantSnapshot snapshot;

@@ -36,6 +36,9 @@ class RefiningPlant : public Plant {
   RefiningPlant(RefiningWorld world, SpinSense spin, bool checks_lost);
   RefiningPlant(const RefiningPlant&) = delete;
   RefiningPlant& operator=(const RefiningPlant&) = delete;
+  // The plant's constants: the edge count and the tick are the world's.
+  PlantConstants constants(PlantKind kind, double g_mps2, double restitution, double theta_rad,
+                           double pivot_separation_m, double arm_length_m, double arm_min, double arm_max) const;
   // The object's state in the plant's frame.
   virtual ObjectState to_plant(const ObjectState& world_state) const { return world_state; }
   // An impact found in the world, before it is reported: into the plant's frame.

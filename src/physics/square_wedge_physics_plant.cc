@@ -63,18 +63,9 @@ SquareWedgePhysicsPlant::SquareWedgePhysicsPlant(const SquareWedgePhysicsConfig&
       config_(config) {}
 
 PlantConstants SquareWedgePhysicsPlant::nominal_constants() const {
-  PlantConstants constants;
-  constants.kind = PlantKind::kSquareWedge;
-  constants.arm_count = 2;
-  constants.g_mps2 = config_.plane_gravity_mps2();  // table-plane; each axis feels g / sqrt(2)
-  constants.restitution = config_.contact.restitution;
-  constants.theta_rad = deg_to_rad(45.0);
-  constants.pivot_separation_m = 0.0;
-  constants.arm_length_m = config_.edge.length_m;
-  constants.arm_min = {config_.edge_min_m, config_.edge_min_m};
-  constants.arm_max = {config_.edge_max_m, config_.edge_max_m};
-  constants.tick_s = config_.step_s;
-  return constants;
+  // g is the table plane's; each axis feels g / sqrt(2). The edges meet at the vertex.
+  return constants(PlantKind::kSquareWedge, config_.plane_gravity_mps2(), config_.contact.restitution,
+                   deg_to_rad(45.0), 0.0, config_.edge.length_m, config_.edge_min_m, config_.edge_max_m);
 }
 
 ObjectState SquareWedgePhysicsPlant::to_plant(const ObjectState& world_state) const { return to_table(world_state); }
