@@ -50,10 +50,18 @@ run_both() {
     program=$first
     [ "$side" = b ] && program=$second
     rm -rf "${out:?}/$name-$side"
-    local args=() word
+    local args=() word code=0
     for word in "$@"; do args+=("${word//OUT/$out/$name-$side}"); done
-    "$program" "${args[@]}" > /dev/null 2>&1 || [ $? -eq 3 ]
+    "$program" "${args[@]}" > /dev/null 2>&1 || code=$?
+    eval "code_$side=$code"
   done
+  # 0 and 3 (a lost puck) are outcomes; any other exit means the program
+  # refused or failed (a scenario newer than one of the two programs).
+  if [ "$code_a" != "$code_b" ] || { [ "$code_a" != 0 ] && [ "$code_a" != 3 ]; }; then
+    echo "$name: NOT COMPARED: exit $code_a against $code_b"
+    [ "$code_a" = "$code_b" ] || status=1
+    return
+  fi
   compare_dirs "$name"
 }
 

@@ -11,3 +11,5 @@ wiper_add_test(scenario_validate_command_test LABEL unit
   LIBS wiper_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(scenario_validate_command_test PRIVATE
   WIPER_SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The program's own headers (its include root is private to it).
+target_include_directories(scenario_validate_command_test PRIVATE $<TARGET_PROPERTY:wiper,INCLUDE_DIRECTORIES>)
