@@ -1,29 +1,16 @@
 #pragma once
-// The error a malformed recording becomes: the file and line, what was found
-// and what was expected, e.g.
+// The error a malformed recording becomes (core/file_error.h), e.g.
 //   run/trajectory.csv:12: column x_m: "1.2.3" is not a number; expected a
 //   number in C locale or nan
-// It is a ParameterError: a bad recording is bad input (exit code 2), refused
-// before anything is drawn.
+// refused before anything is drawn.
 
-#include <string>
-
-#include "core/parameter_error.h"
+#include "core/file_error.h"
 
 namespace wiper::render {
 
-class RecordingError : public ParameterError {
+class RecordingError : public FileError {
  public:
-  // line 0: the file as a whole (missing, empty).
-  RecordingError(std::string file, int line, std::string problem, std::string expected);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const char* what() const noexcept override { return message_.c_str(); }
-
- private:
-  std::string file_;
-  int line_;
-  std::string message_;
+  using FileError::FileError;
 };
 
 }  // namespace wiper::render

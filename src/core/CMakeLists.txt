@@ -3,6 +3,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h @ONLY)
 add_library(wiper_core
   control_types.cc
+  file_error.cc
   parameter_error.cc
   units.cc
 )

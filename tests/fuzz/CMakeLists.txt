@@ -37,7 +37,7 @@ set(render_dir ${PROJECT_SOURCE_DIR}/render)
 if(EXISTS ${render_dir}/read_recording.cc)
   wiper_add_fuzzer(fuzz_recording
     SOURCES recording_fuzzer.cc ${render_dir}/read_recording.cc ${render_dir}/read_recording_json.cc
-            ${render_dir}/csv_reader.cc ${render_dir}/recording_error.cc
+            ${render_dir}/csv_reader.cc
     LIBS wiper_core nlohmann_json::nlohmann_json)
   target_include_directories(fuzz_recording PRIVATE ${PROJECT_SOURCE_DIR})
 endif()
