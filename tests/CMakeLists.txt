@@ -14,16 +14,20 @@ function(wiper_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# A test of the wiper program itself: it knows the program's path and the
+# A target that runs the wiper program: it knows the program's path and the
 # source tree (WIPER_EXECUTABLE, WIPER_SOURCE_DIR), includes the shared test
 # helpers of tests/, and is built after the program.
-function(wiper_add_program_test name)
-  wiper_add_test(${name} ${ARGN})
-  target_compile_definitions(${name} PRIVATE
+function(wiper_use_program target)
+  target_compile_definitions(${target} PRIVATE
     WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
     WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  add_dependencies(${name} wiper)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  add_dependencies(${target} wiper)
+endfunction()
+
+function(wiper_add_program_test name)
+  wiper_add_test(${name} ${ARGN})
+  wiper_use_program(${name})
 endfunction()
 
 # One test program per *_test.cc of the current folder (or FOLDER below it),

@@ -18,10 +18,4 @@ add_test(NAME html_report_browser_test COMMAND html_report_browser_test)
 set_tests_properties(html_report_browser_test PROPERTIES LABELS e2e TIMEOUT 300
                      SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
-foreach(target html_report_browser_test)
-  target_compile_definitions(${target} PRIVATE
-    WIPER_EXECUTABLE="$<TARGET_FILE:wiper>"
-    WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  add_dependencies(${target} wiper)
-endforeach()
+wiper_use_program(html_report_browser_test)
