@@ -76,12 +76,14 @@ Eigen::Matrix4d OrbitReturnMap::jacobian(double relative_step) const {
   return finite_difference_jacobian(f, x0, scales, relative_step);
 }
 
+int orbit_return_steps(const SinusoidalOrbit& orbit) {
+  return orbit.kinematics.label.is_period_one() && std::abs(orbit.kinematics.rho - 1.0) < 1e-12
+             ? 1
+             : 2;
+}
+
 Spectrum orbit_spectrum(const WedgeModel& model, const SinusoidalOrbit& orbit) {
-  const int steps = orbit.kinematics.label.is_period_one() &&
-                            std::abs(orbit.kinematics.rho - 1.0) < 1e-12
-                        ? 1
-                        : 2;
-  return analyse_spectrum(OrbitReturnMap(model, orbit, steps).jacobian());
+  return analyse_spectrum(OrbitReturnMap(model, orbit, orbit_return_steps(orbit)).jacobian());
 }
 
 }  // namespace wiper::analytic

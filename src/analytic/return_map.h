@@ -47,7 +47,12 @@ class OrbitReturnMap {
   double shift_s_;  // the orbit's time advance over `steps` impacts
 };
 
-// The spectrum of the orbit's linearised return map, by finite differences.
+// The steps of the orbit's return map: 1 for a symmetric period-one orbit
+// (rho = 1), 2 otherwise.
+int orbit_return_steps(const SinusoidalOrbit& orbit);
+
+// The spectrum of the orbit's linearised return map (orbit_return_steps steps),
+// by finite differences.
 Spectrum orbit_spectrum(const WedgeModel& model, const SinusoidalOrbit& orbit);
 
 }  // namespace wiper::analytic

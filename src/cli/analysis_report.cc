@@ -1,5 +1,7 @@
 #include "cli/analysis_report.h"
 
+#include <variant>
+
 #include "report/text_table.h"
 
 namespace wiper::cli {
@@ -19,6 +21,19 @@ void add_spectrum(Json& report, const analytic::Spectrum& spectrum) {
   report["eigenvalues"] = values;
   report["spectral_radius"] = spectrum.spectral_radius;
   report["verdict"] = analytic::to_string(spectrum.verdict);
+}
+
+Json to_json(const analytic::AnalyticReport& report) {
+  Json json{{"command", report.command}};
+  if (!report.parameters.empty()) {
+    json["parameters"] = Json::object();
+    for (const auto& [name, value] : report.parameters)
+      std::visit([&json, &name](const auto& v) { json["parameters"][name] = v; }, value);
+  }
+  for (const analytic::ReportQuantity& q : report.quantities)
+    add_quantity(json, q.name, q.value, q.unit, q.equation);
+  if (report.spectrum) add_spectrum(json, *report.spectrum);
+  return json;
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/analytic_report.h"
 #include "analytic/jacobian.h"
 
 namespace wiper::cli {
@@ -21,6 +22,8 @@ using Json = nlohmann::ordered_json;
 void add_quantity(Json& report, const std::string& name, double value, const std::string& unit,
                   const std::string& equation);
 void add_spectrum(Json& report, const analytic::Spectrum& spectrum);
+// The library's report in this layout (its fixed point and Jacobian are not printed).
+Json to_json(const analytic::AnalyticReport& report);
 std::string render_text(const Json& report);
 
 }  // namespace wiper::cli

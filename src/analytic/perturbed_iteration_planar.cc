@@ -1,4 +1,4 @@
-// `wiper analytic iterate --model planar`: the exact planar model of Wiper
+// The exact planar model of Wiper (5.1)-(5.2)
 // driven by the sinusoidal arms of a map orbit, started from that orbit's
 // (perturbed) fixed point. The exact model has its own periodic orbit, near the
 // map's; the run reports how fast it settles there and how far it lies from the
@@ -6,18 +6,15 @@
 
 #include <cmath>
 
+#include "analytic/perturbed_iteration.h"
 #include "analytic/planar_dynamics.h"
 #include "analytic/planar_projection.h"
 #include "analytic/return_map.h"
-#include "cli/iterate_request.h"
 #include "core/units.h"
-#include "report/csv_table.h"
 
-namespace wiper::cli {
+namespace wiper::analytic {
 
 namespace {
-
-using namespace analytic;
 
 // The impact state in the scaled coordinates of (6.63), with the phase taken
 // relative to the map orbit's impact phase on that edge.
@@ -38,8 +35,8 @@ double mean_of_last_quarter(const std::vector<double>& values) {
 
 }  // namespace
 
-IterateOutcome iterate_planar(const IterateRequest& request) {
-  const ModelOptions& options = request.model;
+IterationOutcome iterate_planar(const IterationRequest& request) {
+  const ModelParameters& options = request.model;
   const PlanarModel model = options.planar_model();
   const WedgeModel wedge = wedge_model_of(model);
   const SinusoidalOrbit orbit = sinusoidal_orbit(wedge, Actuation::kRotational, options.label(),
@@ -51,12 +48,13 @@ IterateOutcome iterate_planar(const IterateRequest& request) {
   const Eigen::Vector4d perturbed = fixed + Eigen::Vector4d::Constant(request.perturbation * scale);
   PlanarState state = to_planar_state(model.geometry, map.motions(), map.to_state(perturbed));
 
-  IterateOutcome outcome;
+  IterationOutcome outcome;
   outcome.steps_per_return = steps;
   outcome.error_column = 9;
   outcome.spectral_radius = analyse_spectrum(map.jacobian()).spectral_radius;
-  report::CsvTable table({"impact", "t_s", "edge", "r_m", "flight_s", "Vr_mps", "Vn_mps", "R_m",
-                          "change", "map_mismatch"});
+  IterationTable& table = outcome.impacts;
+  table.columns = {"impact", "t_s", "edge", "r_m", "flight_s", "Vr_mps", "Vn_mps", "R_m",
+                   "change", "map_mismatch"};
   std::vector<Eigen::Vector4d> history;
   std::vector<double> changes, mismatches, flights, distances;
   const int impacts = request.returns * steps;
@@ -93,7 +91,6 @@ IterateOutcome iterate_planar(const IterateRequest& request) {
     distances.push_back(r);
     state = event.state;
   }
-  outcome.impacts_csv = table.to_string();
   outcome.returns_done = static_cast<int>(history.size()) / steps;
   outcome.initial_error = changes.empty() ? NAN : changes.front();
   outcome.final_error = changes.empty() ? NAN : changes.back();
@@ -108,4 +105,4 @@ IterateOutcome iterate_planar(const IterateRequest& request) {
   return outcome;
 }
 
-}  // namespace wiper::cli
+}  // namespace wiper::analytic
