@@ -43,4 +43,21 @@ IterationOutcome perturbed_iteration(const IterationRequest& request) {
   return iterate_wedge(request);
 }
 
+AnalyticReport iteration_report(const IterationRequest& request, const IterationOutcome& outcome) {
+  AnalyticReport report;
+  report.command = "analytic iterate";
+  report.parameters = {{"model", to_string(request.model.kind)},
+                       {"returns", request.returns},
+                       {"perturbation", request.perturbation}};
+  report.add_quantity("returns computed", outcome.returns_done, "", "");
+  report.add_quantity("impacts per return", outcome.steps_per_return, "", "");
+  report.add_quantity("initial error", outcome.initial_error, "relative", "");
+  report.add_quantity("final error", outcome.final_error, "relative", "");
+  report.add_quantity("observed contraction per return", outcome.observed_rate, "", "");
+  report.add_quantity("spectral radius of the linearisation", outcome.spectral_radius, "",
+                      "Jacobian by finite differences");
+  for (const auto& [name, value, unit] : outcome.extra) report.add_quantity(name, value, unit, "");
+  return report;
+}
+
 }  // namespace wiper::analytic

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "analytic/analytic_report.h"
 #include "analytic/model_parameters.h"
 
 namespace wiper::analytic {
@@ -59,6 +60,10 @@ double contraction_rate(const std::vector<double>& errors);
 // ParameterError for parameters the model refuses or an orbit that does not
 // exist; a puck or ball lost on the way is the outcome's lost_reason.
 IterationOutcome perturbed_iteration(const IterationRequest& request);
+
+// The outcome's figures as the program reports them: the request's parameters
+// and the named quantities (returns, errors, rates, the model's extra figures).
+AnalyticReport iteration_report(const IterationRequest& request, const IterationOutcome& outcome);
 
 IterationOutcome iterate_ball(const IterationRequest& request);
 IterationOutcome iterate_wedge(const IterationRequest& request);

@@ -82,19 +82,7 @@ void register_iterate(CLI::App& analytic, std::function<int()>& action) {
       const IterationOutcome outcome = analytic::perturbed_iteration(*request);
       const auto csv_path = request->out_dir / "impacts.csv";
       report::write_file_atomically(csv_path, impacts_csv(outcome.impacts));
-      Json report{{"command", "analytic iterate"}};
-      report["parameters"] = {{"model", to_string(request->model.kind)},
-                              {"returns", request->returns},
-                              {"perturbation", request->perturbation}};
-      add_quantity(report, "returns computed", outcome.returns_done, "", "");
-      add_quantity(report, "impacts per return", outcome.steps_per_return, "", "");
-      add_quantity(report, "initial error", outcome.initial_error, "relative", "");
-      add_quantity(report, "final error", outcome.final_error, "relative", "");
-      add_quantity(report, "observed contraction per return", outcome.observed_rate, "", "");
-      add_quantity(report, "spectral radius of the linearisation", outcome.spectral_radius, "",
-                   "Jacobian by finite differences");
-      for (const auto& [name, value, unit] : outcome.extra)
-        add_quantity(report, name, value, unit, "");
+      Json report = to_json(analytic::iteration_report(*request, outcome));
       report["outcome"] = outcome.lost_reason.empty() ? "completed" : "lost";
       if (!outcome.lost_reason.empty()) report["reason"] = outcome.lost_reason;
       report["files"].push_back(csv_path.string());
