@@ -34,6 +34,8 @@ add_subdirectory(src/analysis)
 add_subdirectory(src/html_report)
 add_subdirectory(render)
 add_subdirectory(src/cli)
+# The Python module `wiper` (docs/python.md), when pybind11 is installed.
+add_subdirectory(python/wiper_module)
 
 if(WIPER_BUILD_TESTS)
   enable_testing()

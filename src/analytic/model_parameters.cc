@@ -14,6 +14,13 @@ const char* to_string(ModelKind kind) {
   return enum_name<ModelKind::kPlanar>(kind, {"rotational", "linear", "ball", "ball-map", "planar"});
 }
 
+ModelKind model_kind_named(const std::string& name) {
+  for (ModelKind kind : {ModelKind::kRotational, ModelKind::kLinear, ModelKind::kBall,
+                         ModelKind::kBallMap, ModelKind::kPlanar})
+    if (name == to_string(kind)) return kind;
+  throw ParameterError("model", name, "rotational, linear, ball, ball-map or planar");
+}
+
 double ModelParameters::gravity() const {
   if (g_mps2) {
     require_positive("g", *g_mps2, "m/s^2");

@@ -5,6 +5,7 @@
 // through these functions, so that the same bad value gets the same message.
 
 #include <optional>
+#include <string>
 
 #include "analytic/ball_model.h"
 #include "analytic/ball_orbits.h"
@@ -23,6 +24,8 @@ enum class ModelKind {
 };
 bool is_ball(ModelKind kind);
 const char* to_string(ModelKind kind);
+// The kind named `name` (as to_string prints it); ParameterError otherwise.
+ModelKind model_kind_named(const std::string& name);
 
 struct ModelParameters {
   ModelKind kind = ModelKind::kRotational;

@@ -1,0 +1,37 @@
+# The Python module `wiper` (docs/python.md): the analytic models of
+# src/analytic from Python, through pybind11. Built only when Debian's
+# pybind11-dev (and python3-dev) are installed; the program does not need it.
+# Debian's interpreter, never one found first on PATH (a pyenv shim, say).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "wiper: the Python module is not built (needs python3-dev and pybind11-dev)")
+  return()
+endif()
+message(STATUS "wiper: the Python module is built for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+
+file(GLOB module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+# NO_EXTRAS: no link-time optimisation (the numbers come from the library, and
+# LTO would cost more build time than the module's whole compile).
+pybind11_add_module(wiper_python_module MODULE NO_EXTRAS ${module_sources})
+target_link_libraries(wiper_python_module PRIVATE wiper_analytic)
+target_include_directories(wiper_python_module PRIVATE ${PROJECT_SOURCE_DIR}/python)
+wiper_configure_target(wiper_python_module)
+# -O2 for the bindings, whatever the build type's flags: their speed is the
+# library's, their compile time is not.
+target_compile_options(wiper_python_module PRIVATE -O2)
+# build/python/wiper.cpython-*.so: PYTHONPATH=build/python imports it.
+set_target_properties(wiper_python_module PROPERTIES
+  OUTPUT_NAME wiper
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+# A shared object links the static libraries it uses: they must be
+# position-independent (no change to their numbers).
+set_property(TARGET wiper_analytic wiper_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+if(NOT DEFINED WIPER_INSTALL_PYTHONDIR)
+  set(WIPER_INSTALL_PYTHONDIR lib/python3/dist-packages)
+endif()
+install(TARGETS wiper_python_module LIBRARY DESTINATION ${WIPER_INSTALL_PYTHONDIR})
