@@ -83,11 +83,13 @@ py::dict iterate_map(const std::string& model, const Array& x, int count,
 }
 
 py::dict eigenvalues(const Array& jacobian) {
-  if (jacobian.ndim() != 2 || jacobian.shape(0) != jacobian.shape(1) || jacobian.shape(0) == 0)
-    throw ParameterError("jacobian", "an array of shape " + std::string(py::str(py::tuple(
-                                         py::cast(std::vector<py::ssize_t>(
-                                             jacobian.shape(), jacobian.shape() + jacobian.ndim()))))),
-                         "a square matrix");
+  if (jacobian.ndim() != 2 || jacobian.shape(0) != jacobian.shape(1) || jacobian.shape(0) == 0) {
+    std::string shape;
+    for (py::ssize_t i = 0; i < jacobian.ndim(); ++i)
+      shape += (i ? ", " : "") + std::to_string(jacobian.shape(i));
+    if (jacobian.ndim() == 1) shape += ",";
+    throw ParameterError("jacobian", "an array of shape (" + shape + ")", "a square matrix");
+  }
   const auto size = static_cast<Eigen::Index>(jacobian.shape(0));
   const Eigen::MatrixXd matrix =
       Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
@@ -106,9 +108,7 @@ iterations. Each function takes a model name and the keywords of
 refuses raises ValueError with the program's message.
 )";
 
-constexpr const char* kFixedPointDoc = R"(fixed_point(model, **keywords) -> dict
-
-The fixed point of the orbit that the keywords name, its characteristic
+constexpr const char* kFixedPointDoc = R"(The fixed point of the orbit that the keywords name, its characteristic
 quantities, the Jacobian of its return map, the eigenvalues and the verdict:
 `wiper analytic fixed-point --json` as a dict.
 
@@ -135,9 +135,7 @@ quantities, the Jacobian of its return map, the eigenvalues and the verdict:
 
 )";
 
-constexpr const char* kIterateDoc = R"(iterate(model, returns=100, perturbation=0.01, **keywords) -> dict
-
-The model iterated from its orbit's perturbed fixed point (every scaled
+constexpr const char* kIterateDoc = R"(The model iterated from its orbit's perturbed fixed point (every scaled
 coordinate offset by perturbation times the state's size), as
 `wiper analytic iterate --json` reports it, with the impacts it writes to
 impacts.csv:
@@ -155,9 +153,7 @@ returns in [1, 1e8], perturbation in [0, 0.5].
 
 )";
 
-constexpr const char* kReturnMapDoc = R"(return_map(model, x, **keywords) -> numpy.ndarray
-
-One return of the model's map from the point x of its section (the
+constexpr const char* kReturnMapDoc = R"(One return of the model's map from the point x of its section (the
 coordinates of fixed_point()["fixed_point"]):
   ball, ball-map: x = (t_s, s_m, v_mps) after an impact -> after the next:
       exact flight (3.4) and Newton's impact (3.5), or the small-amplitude map
@@ -171,16 +167,12 @@ Raises wiper.LostError when the puck or ball leaves the model.
 
 )";
 
-constexpr const char* kIterateMapDoc = R"(iterate_map(model, x, count, **keywords) -> dict
-
-count returns of return_map() from x: {"states": array of shape (k + 1, d),
+constexpr const char* kIterateMapDoc = R"(count returns of return_map() from x: {"states": array of shape (k + 1, d),
 x first, "completed": k == count, "reason": why it stopped early ("" if not)}.
 
 )";
 
-constexpr const char* kEigenvaluesDoc = R"(eigenvalues(jacobian) -> dict
-
-The spectral verdict on a square matrix, as fixed_point() gives it:
+constexpr const char* kEigenvaluesDoc = R"(The spectral verdict on a square matrix, as fixed_point() gives it:
 {"eigenvalues": complex128 array by decreasing modulus, "moduli",
 "spectral_radius", "verdict"}: "stable" when every eigenvalue lies strictly
 inside the unit circle, "marginal" on it (within 1e-6), "unstable" outside.
