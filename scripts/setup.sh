@@ -33,13 +33,19 @@ main_packages=(
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
 # What only the tests and benchmarks need (scripts/test.sh), one package a line;
-# chromium drives the report's browser test (tests/html_report/).
+# chromium drives the report's browser test (tests/html_report/). The full
+# build also makes the Python module `wiper` when pybind11 is found
+# (docs/python.md): pybind11-dev and python3-dev build it, python3-numpy runs
+# it and its tests (the main job builds only the program and needs none).
 test_packages=(
   libgtest-dev
   libgmock-dev
   libbenchmark-dev
   parallel
   chromium
+  pybind11-dev
+  python3-dev
+  python3-numpy
 )
 # The one-node Slurm cluster that tests scripts/sweep_slurm.sh (label cluster).
 cluster_packages=(
