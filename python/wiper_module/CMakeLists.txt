@@ -1,6 +1,18 @@
 # The Python module `wiper` (docs/python.md): the analytic models of
 # src/analytic from Python, through pybind11. Built only when Debian's
 # pybind11-dev (and python3-dev) are installed; the program does not need it.
+option(WIPER_BUILD_PYTHON_MODULE "Build the Python module wiper when pybind11 is found" ON)
+if(NOT WIPER_BUILD_PYTHON_MODULE)
+  return()
+endif()
+# A sanitized extension cannot load into Debian's uninstrumented interpreter
+# (the sanitizer's runtime must come first), so the sanitized build
+# (scripts/sanitize.sh) leaves the module out; the library it calls is
+# sanitized through its own tests.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "wiper: the Python module is not built with sanitizers")
+  return()
+endif()
 # Debian's interpreter, never one found first on PATH (a pyenv shim, say).
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is built for")
 find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
