@@ -15,7 +15,9 @@
 #include "core/version.h"
 #include "wiper_module/conversions.h"
 #include "wiper_module/keywords.h"
+#include "wiper_module/lost_error.h"
 #include "wiper_module/section_maps.h"
+#include "wiper_module/wedge_steps.h"
 
 namespace py = pybind11;
 
@@ -25,17 +27,11 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-// A puck or ball that leaves the model during return_map (Python: wiper.LostError).
-class LostError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-Eigen::VectorXd section_point(const Array& x, int dimension, const char* model) {
+Eigen::VectorXd section_point(const Array& x, int dimension, const std::string& name,
+                              const std::string& what) {
   if (x.ndim() != 1 || x.shape(0) != dimension)
-    throw ParameterError("x", std::to_string(x.size()) + " values",
-                         std::to_string(dimension) + " values, one point of the " +
-                             std::string(model) + " model's section");
+    throw ParameterError(name, std::to_string(x.size()) + " values",
+                         std::to_string(dimension) + " values, " + what);
   return Eigen::Map<const Eigen::VectorXd>(x.data(), dimension);
 }
 
@@ -55,7 +51,7 @@ py::dict iterate(const std::string& model, int returns, double perturbation,
 Eigen::VectorXd return_map(const std::string& model, const Array& x, const py::kwargs& keywords) {
   const auto map = section_map(model_parameters(model, keywords, "return_map"));
   std::string reason;
-  const auto image = map->apply(section_point(x, map->dimension(), model.c_str()), reason);
+  const auto image = map->apply(section_point(x, map->dimension(), "x", "one point of the " + model + " model's section"), reason);
   if (!image) throw LostError(reason);
   return *image;
 }
@@ -64,7 +60,7 @@ py::dict iterate_map(const std::string& model, const Array& x, int count,
                      const py::kwargs& keywords) {
   require_in_range("count", count, 0, 100000000, Bound::kClosed, Bound::kClosed);
   const auto map = section_map(model_parameters(model, keywords, "iterate_map"));
-  Eigen::VectorXd point = section_point(x, map->dimension(), model.c_str());
+  Eigen::VectorXd point = section_point(x, map->dimension(), "x", "one point of the " + model + " model's section");
   Eigen::MatrixXd states(count + 1, map->dimension());
   states.row(0) = point;
   std::string reason;
@@ -80,6 +76,16 @@ py::dict iterate_map(const std::string& model, const Array& x, int count,
   dict["completed"] = done == count;
   dict["reason"] = reason;
   return dict;
+}
+
+py::dict map_step(const std::string& model, const Array& state, const std::string& edge,
+                  const py::kwargs& keywords) {
+  const analytic::ModelParameters parameters = model_parameters(model, keywords, "map_step");
+  return wedge_map_step(parameters, section_point(state, 4, "state", "(t_s, Vr, Vn, R)"), edge);
+}
+
+py::dict orbit_states(const std::string& model, const py::kwargs& keywords) {
+  return wedge_orbit_states(model_parameters(model, keywords, "orbit_states"));
 }
 
 py::dict eigenvalues(const Array& jacobian) {
@@ -172,6 +178,27 @@ x first, "completed": k == count, "reason": why it stopped early ("" if not)}.
 
 )";
 
+constexpr const char* kMapStepDoc = R"(One impact of the wedge map B (6.3) (model 'linear': flight (6.2), impact rule
+(6.1)) or B~ (6.60) (model 'rotational': impact rule (6.59) on the rotated edge),
+the edges on the sinusoidal motions (6.62) of the orbit the keywords name.
+
+state = (t_s, Vr, Vn, R) after an impact on `edge` ("right" or "left"), in the
+edge's intrinsic scaled variables of Section 6.2: Vr = v_r / cos(theta) along
+the edge away from the vertex, Vn = v_n / sin(theta) leaving it, R = r /
+cos(theta) [m/s, m/s, m]. Returns {"state": the state after the next impact,
+"edge": the edge it is on}; raises wiper.LostError when the puck leaves the
+map's domain (stuck, same edge, below the vertex). orbit_states() gives the
+orbit's own states.
+
+)";
+
+constexpr const char* kOrbitStatesDoc = R"(The orbit's impact states (t_s, Vr, Vn, R), as map_step() takes them:
+{"right": after the right impact at t = phi_right / omega, "left": after the
+left one a flight (6.44) later}, from the kinematics (6.46)-(6.51) and the
+phases (6.53)/(6.58) (rotational) or (6.24) (linear).
+
+)";
+
 constexpr const char* kEigenvaluesDoc = R"(The spectral verdict on a square matrix, as fixed_point() gives it:
 {"eigenvalues": complex128 array by decreasing modulus, "moduli",
 "spectral_radius", "verdict"}: "stable" when every eigenvalue lies strictly
@@ -201,5 +228,10 @@ PYBIND11_MODULE(wiper, module) {
   module.def("return_map", &return_map, return_map_doc.c_str(), py::arg("model"), py::arg("x"));
   module.def("iterate_map", &iterate_map, iterate_map_doc.c_str(), py::arg("model"), py::arg("x"),
              py::arg("count"));
+  static const std::string map_step_doc = with_keywords(kMapStepDoc);
+  static const std::string orbit_states_doc = with_keywords(kOrbitStatesDoc);
+  module.def("map_step", &map_step, map_step_doc.c_str(), py::arg("model"), py::arg("state"),
+             py::arg("edge") = "right");
+  module.def("orbit_states", &orbit_states, orbit_states_doc.c_str(), py::arg("model"));
   module.def("eigenvalues", &eigenvalues, kEigenvaluesDoc, py::arg("jacobian"));
 }

@@ -5,7 +5,7 @@
 if(NOT TARGET wiper_python_module)
   return()
 endif()
-foreach(suite parity errors docs)
+foreach(suite parity errors maps docs)
   add_test(NAME python_module.${suite}
            COMMAND /usr/bin/python3 -B -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
