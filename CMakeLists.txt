@@ -14,6 +14,11 @@ option(WIPER_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(WIPER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WIPER_WERROR "Treat warnings in the project's code as errors" OFF)
 
+# The installed layout (cmake/WiperInstall.cmake), known before the libraries
+# are defined: their include roots and the program's search for its meshes use it.
+include(GNUInstallDirs)
+set(WIPER_INSTALL_LIBRARY_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/wiper)
+set(WIPER_INSTALL_MODELSDIR ${CMAKE_INSTALL_DATADIR}/wiper/models)
 include(cmake/WiperTarget.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -34,6 +39,9 @@ add_subdirectory(src/analysis)
 add_subdirectory(src/html_report)
 add_subdirectory(render)
 add_subdirectory(src/cli)
+
+include(cmake/WiperInstall.cmake)
+include(cmake/WiperPackage.cmake)
 
 if(WIPER_BUILD_TESTS)
   enable_testing()

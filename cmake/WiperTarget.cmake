@@ -21,6 +21,8 @@ endfunction()
 # that subfolder's headers (<folder>/<subfolder>/<name>.h) in a second root,
 # build/include/<target>-internal/, seen by the target's own sources only: the
 # headers that must not leave the library (Bullet types, for instance).
+# The target remembers its folder and headers (WIPER_HEADER_FOLDER,
+# WIPER_HEADERS) for wiper_install_library.
 function(wiper_include_root target scope)
   cmake_parse_arguments(ARG "" "INTERNAL" "" ${ARGN})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
@@ -36,7 +38,12 @@ function(wiper_include_root target scope)
     get_filename_component(name ${header} NAME)
     file(CREATE_LINK ${header} ${root}/${folder}/${name} SYMBOLIC)
   endforeach()
-  target_include_directories(${target} ${scope} ${root})
+  # Installed, a library's headers are include/wiper/<folder>/*.h
+  # (cmake/WiperInstall.cmake): one root for the few libraries that install.
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>
+                             $<INSTALL_INTERFACE:${WIPER_INSTALL_LIBRARY_INCLUDEDIR}>)
+  set_property(TARGET ${target} PROPERTY WIPER_HEADER_FOLDER ${folder})
+  set_property(TARGET ${target} PROPERTY WIPER_HEADERS ${headers})
   if(ARG_INTERNAL)
     set(internal_root ${PROJECT_BINARY_DIR}/include/${target}-internal)
     file(REMOVE_RECURSE ${internal_root})

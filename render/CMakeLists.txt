@@ -14,6 +14,11 @@ wiper_include_root(wiper_render PUBLIC)
 target_link_libraries(wiper_render
   PUBLIC wiper_core wiper_report
   PRIVATE PkgConfig::OSMESA PkgConfig::PNG assimp::assimp nlohmann_json::nlohmann_json)
-# The meshes the scene loads when no other models directory is given.
-target_compile_definitions(wiper_render PRIVATE WIPER_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+# The meshes the scene loads when no other models directory is given: the
+# installed ones, found from the program's own directory (bin/), else (in the
+# build tree) the source tree's.
+file(RELATIVE_PATH installed_models ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${WIPER_INSTALL_MODELSDIR})
+target_compile_definitions(wiper_render PRIVATE WIPER_INSTALLED_MODELS_DIR="${installed_models}"
+                                                WIPER_SOURCE_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 wiper_configure_target(wiper_render)

@@ -6,6 +6,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "core/installed_files.h"
 #include "render/render_error.h"
 
 namespace wiper::render {
@@ -51,7 +52,8 @@ Mesh load_mesh(const std::filesystem::path& file) {
 
 std::filesystem::path default_models_directory() {
   if (const char* dir = std::getenv("WIPER_MODELS_DIR"); dir && *dir) return dir;
-  return WIPER_MODELS_DIR;
+  if (auto installed = installed_directory(WIPER_INSTALLED_MODELS_DIR)) return *installed;
+  return WIPER_SOURCE_MODELS_DIR;
 }
 
 ModelSet load_models(const std::filesystem::path& directory) {

@@ -37,7 +37,8 @@ inline const Mesh& mesh_of(const ModelSet& set, Model m) { return set[static_cas
 Mesh load_mesh(const std::filesystem::path& file);
 
 // The directory of the project's models: $WIPER_MODELS_DIR when set, else the
-// source tree's models/.
+// installed share/wiper/models beside the program's bin/ when there is one,
+// else (in the build tree) the source tree's models/.
 std::filesystem::path default_models_directory();
 
 // Loads table.obj, air_hole.obj (into kAirHoles, as the single unit hole),

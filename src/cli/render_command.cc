@@ -68,7 +68,7 @@ void register_render_command(CLI::App& parent, std::function<int()>& action) {
   command->add_option("--frames", request->options.frames_dir, "also write every frame as a PNG into this directory");
   command->add_option("--antialias", request->antialias, "anti-aliasing: edge (a fast edge filter), msaa (4x multisampling) or none")
       ->capture_default_str();
-  command->add_option("--models", request->options.models_dir, "the directory of the meshes (default: models/)");
+  command->add_option("--models", request->options.models_dir, "the directory of the meshes (default: $WIPER_MODELS_DIR, else the installed share/wiper/models, else the source tree's models/)");
   command->add_flag("--quiet", request->quiet, "no progress bar");
   command->callback([&action, request] { action = [request] { return run_render(*request); }; });
 }

@@ -1,0 +1,32 @@
+# `cpack -G DEB` in the build directory: the Debian package wiper_<version>_<arch>.deb
+# of everything cmake/WiperInstall.cmake installs, under /usr. The shared
+# libraries the program links (Bullet, assimp, OSMesa, libpng, libstdc++...)
+# become Depends through dpkg-shlibdeps (package dpkg-dev); the programs it
+# starts are listed here. tests/install/package_test checks it (label long).
+set(WIPER_PACKAGE_MAINTAINER "wiper developers <wiper@example.org>"
+    CACHE STRING "The Maintainer field of the Debian package (Name <address>)")
+
+set(CPACK_PACKAGE_NAME wiper)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY ${PROJECT_DESCRIPTION})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER ${WIPER_PACKAGE_MAINTAINER})
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Simulator of the Wiper impact-juggling robot and its analytic models
+ The wiper program runs scenario files on three plants of increasing
+ fidelity (the thesis's maps, the exact planar model, a Bullet machine),
+ with blind controllers that see only impact times, and writes impacts,
+ plots, reports and rendered videos. Built-in and plugin controllers;
+ the package also holds the headers, static libraries and CMake package
+ (find_package(wiper)) to build controller plugins and to link the
+ analytic models.")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Started by the program, not linked: gnuplot draws a run's plots, ffmpeg
+# encodes its video, python3 runs Python controllers.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "gnuplot-nox | gnuplot, ffmpeg, python3")
+# To build a plugin or link wiper::analytic against the installed package.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "cmake, g++, libeigen3-dev")
+include(CPack)
