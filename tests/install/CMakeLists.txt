@@ -1,0 +1,54 @@
+# The installed tree, end to end (label e2e): ctest installs the build once per
+# run into build/tests/install/prefix (fixture install.into_prefix), builds
+# projects that know only that prefix against it (tests/install/consumer, and
+# examples/ when the tree has it), and the tests run the installed program
+# from a directory outside the source tree. The Debian package (label long):
+# cpack -G DEB once (fixture install.debian_package), then its checks.
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+set(consumer_build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+set(examples_build ${CMAKE_CURRENT_BINARY_DIR}/examples-build)
+set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/package)
+
+add_test(NAME install.into_prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_into_prefix.cmake)
+set_tests_properties(install.into_prefix PROPERTIES LABELS e2e FIXTURES_SETUP wiper_installed)
+
+set(against_prefix -DPREFIX=${prefix} -DCOMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
+add_test(NAME install.build_consumer
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DBINARY=${consumer_build}
+                 ${against_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_prefix.cmake)
+set_tests_properties(install.build_consumer PROPERTIES LABELS e2e FIXTURES_REQUIRED wiper_installed
+                     FIXTURES_SETUP wiper_consumer_built)
+# One chain (installed, consumer built, examples built): the tests name only
+# its last fixture (gtest_discover_tests takes one value a property), and
+# ctest runs the ones it requires before it.
+set(last_fixture wiper_consumer_built)
+set(examples_source ${PROJECT_SOURCE_DIR}/examples)
+if(EXISTS ${examples_source}/CMakeLists.txt)
+  add_test(NAME install.build_examples
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${examples_source} -DBINARY=${examples_build}
+                   ${against_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_prefix.cmake)
+  set_tests_properties(install.build_examples PROPERTIES LABELS e2e FIXTURES_REQUIRED wiper_consumer_built
+                       FIXTURES_SETUP wiper_examples_built)
+  set(last_fixture wiper_examples_built)
+else()
+  set(examples_source "")
+endif()
+
+add_executable(install_installed_tree_test installed_tree_test.cc)
+target_link_libraries(install_installed_tree_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+wiper_configure_target(install_installed_tree_test)
+target_compile_definitions(install_installed_tree_test PRIVATE
+  WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WIPER_EXECUTABLE="${prefix}/bin/wiper"
+  WIPER_INSTALL_PREFIX="${prefix}"
+  WIPER_CONSUMER_BUILD="${consumer_build}"
+  WIPER_EXAMPLES_SOURCE="${examples_source}"
+  WIPER_EXAMPLES_BUILD="${examples_build}")
+# Everything `cmake --install` copies must be built first.
+add_dependencies(install_installed_tree_test wiper wiper_analytic wiper_core)
+gtest_discover_tests(install_installed_tree_test TEST_PREFIX install.
+  PROPERTIES LABELS e2e FIXTURES_REQUIRED ${last_fixture} DISCOVERY_TIMEOUT 60)
