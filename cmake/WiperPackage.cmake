@@ -6,6 +6,11 @@
 set(WIPER_PACKAGE_MAINTAINER "wiper developers <wiper@example.org>"
     CACHE STRING "The Maintainer field of the Debian package (Name <address>)")
 
+# cpack (and `make install`) would otherwise build `all` first, the tests and
+# benchmarks included: they package what is built (the program and the
+# libraries it links: `cmake --build build --target wiper`).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
+
 set(CPACK_PACKAGE_NAME wiper)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY ${PROJECT_DESCRIPTION})
@@ -14,15 +19,15 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER ${WIPER_PACKAGE_MAINTAINER})
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "Simulator of the Wiper impact-juggling robot and its analytic models
- The wiper program runs scenario files on three plants of increasing
- fidelity (the thesis's maps, the exact planar model, a Bullet machine),
- with blind controllers that see only impact times, and writes impacts,
- plots, reports and rendered videos. Built-in and plugin controllers;
- the package also holds the headers, static libraries and CMake package
- (find_package(wiper)) to build controller plugins and to link the
- analytic models.")
+# The extended description under the summary line (CPack indents it).
+set(CPACK_PACKAGE_DESCRIPTION
+    "The wiper program runs scenario files on three plants of increasing
+fidelity (the thesis's maps, the exact planar model, a Bullet machine),
+with blind controllers that see only impact times, and writes impacts,
+plots, reports and rendered videos. Built-in and plugin controllers;
+the package also holds the headers, static libraries and CMake package
+(find_package(wiper)) to build controller plugins and to link the
+analytic models.")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Started by the program, not linked: gnuplot draws a run's plots, ffmpeg
 # encodes its video, python3 runs Python controllers.

@@ -52,3 +52,32 @@ target_compile_definitions(install_installed_tree_test PRIVATE
 add_dependencies(install_installed_tree_test wiper wiper_analytic wiper_core)
 gtest_discover_tests(install_installed_tree_test TEST_PREFIX install.
   PROPERTIES LABELS e2e FIXTURES_REQUIRED ${last_fixture} DISCOVERY_TIMEOUT 60)
+
+# The Debian package (label long: cpack and dpkg-shlibdeps take about 30 s).
+add_test(NAME install.debian_package
+         COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DOUT=${package_dir}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_debian_package.cmake)
+set_tests_properties(install.debian_package PROPERTIES LABELS long FIXTURES_REQUIRED wiper_installed
+                     FIXTURES_SETUP wiper_debian_package)
+# Debian's interpreter: the fresh system's dpkg status is written by a script.
+set(package_python /usr/bin/python3)
+if(Python3_EXECUTABLE)
+  set(package_python ${Python3_EXECUTABLE})
+endif()
+add_executable(install_debian_package_test debian_package_test.cc)
+target_link_libraries(install_debian_package_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+wiper_configure_target(install_debian_package_test)
+target_compile_definitions(install_debian_package_test PRIVATE
+  WIPER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WIPER_EXECUTABLE="${prefix}/bin/wiper"
+  WIPER_INSTALL_PREFIX="${prefix}"
+  WIPER_PACKAGE_DIR="${package_dir}"
+  WIPER_VERSION="${PROJECT_VERSION}"
+  WIPER_PYTHON="${package_python}"
+  WIPER_PACKAGE_CONSUMER_BUILD="${CMAKE_CURRENT_BINARY_DIR}/package-consumer-build"
+  WIPER_CONSUMER_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/consumer"
+  WIPER_CONSUMER_COMPILER="${CMAKE_CXX_COMPILER}"
+  WIPER_CONSUMER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER}")
+add_dependencies(install_debian_package_test wiper wiper_analytic wiper_core)
+gtest_discover_tests(install_debian_package_test TEST_PREFIX install.
+  PROPERTIES LABELS long FIXTURES_REQUIRED wiper_debian_package DISCOVERY_TIMEOUT 60)

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "../cli/run_wiper.h"
+#include "installed_program.h"
 
 namespace wiper::test {
 namespace {
@@ -26,42 +25,8 @@ using nlohmann::json;
 const fs::path kPrefix = WIPER_INSTALL_PREFIX;
 const fs::path kSource = WIPER_SOURCE_DIR;
 
-// The program is run from a directory of its own, outside the source tree,
-// with no WIPER_MODELS_DIR: what it finds, it finds from its prefix.
-fs::path outside_directory(const std::string& name) {
-  const fs::path dir = fresh_directory("installed-" + name);
-  fs::create_directories(dir);
-  fs::current_path(dir);
-  ::unsetenv("WIPER_MODELS_DIR");
-  return dir;
-}
-
-// `program arguments`, stdout and stderr captured, from the current directory.
-CommandResult run(const fs::path& program, const std::string& arguments) {
-  const fs::path err = fs::current_path() / "stderr.txt";
-  CommandResult result;
-  std::FILE* pipe = ::popen((program.string() + " " + arguments + " 2>" + err.string()).c_str(), "r");
-  if (!pipe) return result;
-  char buffer[4096];
-  size_t count;
-  while ((count = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, count);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = read_text(err);
-  return result;
-}
-
 // The installed program (WIPER_EXECUTABLE is P/bin/wiper here).
 CommandResult run_installed(const std::string& arguments) { return run_wiper(arguments); }
-
-// The names of the files directly in `dir` whose extension is in `extensions`.
-std::set<std::string> files_in(const fs::path& dir, const std::set<std::string>& extensions) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && extensions.count(entry.path().extension().string()))
-      names.insert(entry.path().filename().string());
-  return names;
-}
 
 TEST(InstalledTree, HoldsTheProgramTheMeshesAndTheDocumentation) {
   EXPECT_TRUE(fs::is_regular_file(kPrefix / "bin" / "wiper"));
@@ -97,17 +62,8 @@ TEST(InstalledTree, HoldsThePackageConfigAndTheAnalyticLibrary) {
   EXPECT_TRUE(fs::is_regular_file(kPrefix / "lib" / "libwiper_core.a"));
 }
 
-// A short run of Chapter 6's orbit on the exact planar model, its recording
-// kept for the renderer.
 void write_short_run(const fs::path& dir) {
-  std::ofstream(dir / "scenario.yaml")
-      << "name: installed-render\n"
-      << "plant: {kind: wiper, backend: exact-planar, theta_deg: 40, pivot_separation_m: 0}\n"
-      << "controller: {name: sinusoidal, parameters: {amplitude_deg: 12, omega_radps: 4.0734, m: 1}}\n"
-      << "initial: {throw: {position_m: [0.05, 0.45]}}\n"
-      << "stop: {duration_s: 0.2}\n"
-      << "output: {write: [summary, trajectory]}\n";
-  const CommandResult result = run_installed("run scenario.yaml --out run --no-report");
+  const CommandResult result = short_run(kPrefix / "bin" / "wiper");
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   ASSERT_TRUE(fs::is_regular_file(dir / "run" / "recording.json"));
 }
