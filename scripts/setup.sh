@@ -33,13 +33,17 @@ main_packages=(
   libbullet-dev libbullet-extras-dev libassimp-dev libosmesa6-dev libpng-dev ffmpeg
 )
 # What only the tests and benchmarks need (scripts/test.sh), one package a line;
-# chromium drives the report's browser test (tests/html_report/).
+# chromium drives the report's browser test (tests/html_report/); dpkg-dev
+# (dpkg-shlibdeps) and file let `cpack -G DEB` find the package's Depends
+# (tests/install, label long).
 test_packages=(
   libgtest-dev
   libgmock-dev
   libbenchmark-dev
   parallel
   chromium
+  dpkg-dev
+  file
 )
 # The one-node Slurm cluster that tests scripts/sweep_slurm.sh (label cluster).
 cluster_packages=(
