@@ -14,7 +14,9 @@ std::filesystem::path executable_directory() {
 std::optional<std::filesystem::path> installed_directory(const std::filesystem::path& relative) {
   const std::filesystem::path directory = executable_directory();
   if (directory.empty()) return std::nullopt;
-  const std::filesystem::path candidate = (directory / relative).lexically_normal();
+  std::filesystem::path candidate = (directory / relative).lexically_normal();
+  // "a/b/.." normalises to "a/"; the folder is "a".
+  if (candidate.has_relative_path() && !candidate.has_filename()) candidate = candidate.parent_path();
   std::error_code error;
   if (!std::filesystem::is_directory(candidate, error)) return std::nullopt;
   return candidate;

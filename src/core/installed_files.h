@@ -12,7 +12,7 @@ namespace wiper {
 // resolved); empty when the system does not tell.
 std::filesystem::path executable_directory();
 
-// executable_directory() / relative, normalised, when that is an existing
+// executable_directory() / relative, normalised (no trailing separator), when that is an existing
 // directory: the installed counterpart of a source-tree folder, e.g.
 // "../share/wiper/models" from bin/. Empty otherwise (in the build tree).
 std::optional<std::filesystem::path> installed_directory(const std::filesystem::path& relative);

@@ -9,6 +9,9 @@ set(consumer_build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 set(examples_build ${CMAKE_CURRENT_BINARY_DIR}/examples-build)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/package)
 
+# Where the installed program finds its files (core/installed_files.h).
+wiper_add_test(install_installed_files_test LABEL unit SOURCES installed_files_test.cc LIBS wiper_core)
+
 add_test(NAME install.into_prefix
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_into_prefix.cmake)
@@ -49,7 +52,11 @@ target_compile_definitions(install_installed_tree_test PRIVATE
   WIPER_EXAMPLES_SOURCE="${examples_source}"
   WIPER_EXAMPLES_BUILD="${examples_build}")
 # Everything `cmake --install` copies must be built first.
-add_dependencies(install_installed_tree_test wiper wiper_analytic wiper_core)
+set(installed_targets wiper wiper_analytic wiper_core)
+if(TARGET wiper-plugin-host)
+  list(APPEND installed_targets wiper-plugin-host)
+endif()
+add_dependencies(install_installed_tree_test ${installed_targets})
 gtest_discover_tests(install_installed_tree_test TEST_PREFIX install.
   PROPERTIES LABELS e2e FIXTURES_REQUIRED ${last_fixture} DISCOVERY_TIMEOUT 60)
 
@@ -78,6 +85,6 @@ target_compile_definitions(install_debian_package_test PRIVATE
   WIPER_CONSUMER_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/consumer"
   WIPER_CONSUMER_COMPILER="${CMAKE_CXX_COMPILER}"
   WIPER_CONSUMER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER}")
-add_dependencies(install_debian_package_test wiper wiper_analytic wiper_core)
+add_dependencies(install_debian_package_test ${installed_targets})
 gtest_discover_tests(install_debian_package_test TEST_PREFIX install.
   PROPERTIES LABELS long FIXTURES_REQUIRED wiper_debian_package DISCOVERY_TIMEOUT 60)
