@@ -1,8 +1,10 @@
 // The Debian package (`cpack -G DEB`, ctest fixture install.debian_package;
 // label long): its control fields, that it holds exactly the installed tree
 // under /usr, that apt resolves it on a fresh Debian system of this release,
-// and that dpkg installs it into a throwaway root, whose program then runs and
-// renders with the meshes installed there, and removes it without a trace.
+// and that dpkg installs it into a throwaway root, where its program runs and
+// renders with the meshes installed there, a project and the example plugins
+// (examples/, when the tree has it) build against its CMake package and run,
+// and that dpkg removes it without a trace.
 
 #include <gtest/gtest.h>
 
@@ -130,6 +132,18 @@ TEST(DebianPackage, InstallsRunsAndRemovesInAThrowawayRoot) {
   const auto at = probe.out.find("spectral_radius ");
   ASSERT_NE(at, std::string::npos) << probe.out;
   EXPECT_EQ(std::strtod(probe.out.c_str() + at + 16, nullptr), radius);
+
+  // The example plugins, built against the package's SDK, run by its program
+  // through its plugin host.
+  const fs::path examples = WIPER_EXAMPLES_SOURCE;
+  if (!examples.empty()) {
+    const CommandResult built =
+        shell("cmake -DSOURCE=" + examples.string() + " -DBINARY=" WIPER_PACKAGE_EXAMPLES_BUILD " -DPREFIX=" +
+              (root / "usr").string() + " -DCOMPILER=" WIPER_CONSUMER_COMPILER " -DLAUNCHER=" WIPER_CONSUMER_LAUNCHER
+              " -P " WIPER_SOURCE_DIR "/tests/install/build_against_prefix.cmake");
+    ASSERT_EQ(built.exit_code, 0) << built.out << built.err;
+    expect_examples_run(program, examples, WIPER_PACKAGE_EXAMPLES_BUILD);
+  }
 
   const CommandResult remove = shell(dpkg + "-r wiper");
   EXPECT_EQ(remove.exit_code, 0) << remove.out << remove.err;

@@ -6,8 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "../cli/run_wiper.h"
 
@@ -63,6 +67,46 @@ inline CommandResult short_run(const std::filesystem::path& program) {
       << "stop: {duration_s: 0.2}\n"
       << "output: {write: [summary, trajectory]}\n";
   return run(program, "run scenario.yaml --out run --no-report");
+}
+
+// The directories of the plugins (shared libraries) a build holds, joined
+// with ':' (a WIPER_PLUGIN_PATH).
+inline std::string plugin_path(const std::filesystem::path& build) {
+  std::set<std::string> dirs;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(build))
+    if (entry.is_regular_file() && entry.path().extension() == ".so" &&
+        entry.path().string().find("CMakeFiles") == std::string::npos)
+      dirs.insert(entry.path().parent_path().string());
+  std::string path;
+  for (const auto& dir : dirs) path += (path.empty() ? "" : ":") + dir;
+  return path;
+}
+
+// Runs each scenario of `examples` (copied into the current directory) on
+// `program` with the plugins of `build` found by name, and expects each to run
+// to its stop with the plugin juggling: exit 0, no fault, no lost object.
+inline void expect_examples_run(const std::filesystem::path& program, const std::filesystem::path& examples,
+                                const std::filesystem::path& build) {
+  namespace fs = std::filesystem;
+  const std::string path = plugin_path(build);
+  ASSERT_FALSE(path.empty()) << "examples/ built no plugin in " << build;
+  std::vector<fs::path> scenarios;
+  for (const auto& entry : fs::recursive_directory_iterator(examples))
+    if (entry.path().extension() == ".yaml") scenarios.push_back(entry.path());
+  ASSERT_FALSE(scenarios.empty()) << "examples/ holds no scenario (*.yaml)";
+  ::setenv("WIPER_PLUGIN_PATH", path.c_str(), 1);
+  for (const fs::path& scenario : scenarios) {
+    const std::string stem = scenario.stem().string();
+    fs::copy_file(scenario, stem + ".yaml", fs::copy_options::overwrite_existing);
+    const CommandResult result = run(program, "run " + stem + ".yaml --out " + stem + "-out --no-report");
+    EXPECT_EQ(result.exit_code, 0) << scenario << "\n" << result.out << result.err;
+    const auto summary = nlohmann::json::parse(read_text(fs::path(stem + "-out") / "summary.json"), nullptr, false);
+    ASSERT_TRUE(summary.is_object()) << scenario;
+    const std::string outcome = summary.value("outcome", "");
+    EXPECT_TRUE(outcome == "completed" || outcome == "stabilised") << scenario << ": " << outcome;
+    EXPECT_GT(summary.value("true_impacts", 0), 0) << scenario;
+  }
+  ::unsetenv("WIPER_PLUGIN_PATH");
 }
 
 }  // namespace wiper::test

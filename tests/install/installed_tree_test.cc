@@ -12,7 +12,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <vector>
 
 #include "installed_program.h"
 
@@ -135,41 +134,17 @@ TEST(PackageConsumer, AnalyticLibraryGivesTheProgramsNumbers) {
   EXPECT_EQ(radius, report["spectral_radius"].get<double>());
 }
 
-// The directories of the plugins (shared libraries) a build holds.
-std::string plugin_path(const fs::path& build) {
-  std::set<std::string> dirs;
-  for (const auto& entry : fs::recursive_directory_iterator(build))
-    if (entry.is_regular_file() && entry.path().extension() == ".so" &&
-        entry.path().string().find("CMakeFiles") == std::string::npos)
-      dirs.insert(entry.path().parent_path().string());
-  std::string path;
-  for (const auto& dir : dirs) path += (path.empty() ? "" : ":") + dir;
-  return path;
-}
-
 // examples/ built against the prefix: each of its scenarios, copied out of the
 // source tree, runs on the installed program with the plugins it built, found
-// by name through WIPER_PLUGIN_PATH, and completes.
+// by name through WIPER_PLUGIN_PATH (the plugin host from the prefix's
+// libexec/wiper), to its stop.
 TEST(InstalledExamples, ScenariosRunWithThePluginsBuiltAgainstThePrefix) {
   const fs::path examples = WIPER_EXAMPLES_SOURCE;
   if (examples.empty()) GTEST_SKIP() << "no examples/ in this tree";
-  const std::string path = plugin_path(WIPER_EXAMPLES_BUILD);
-  ASSERT_FALSE(path.empty()) << "examples/ built no plugin in " << WIPER_EXAMPLES_BUILD;
-  std::vector<fs::path> scenarios;
-  for (const auto& entry : fs::recursive_directory_iterator(examples))
-    if (entry.path().extension() == ".yaml") scenarios.push_back(entry.path());
-  ASSERT_FALSE(scenarios.empty()) << "examples/ holds no scenario (*.yaml)";
-  const fs::path dir = outside_directory("examples");
-  ::setenv("WIPER_PLUGIN_PATH", path.c_str(), 1);
-  for (const fs::path& scenario : scenarios) {
-    const std::string stem = scenario.stem().string();
-    fs::copy_file(scenario, dir / (stem + ".yaml"), fs::copy_options::overwrite_existing);
-    const CommandResult result = run_installed("run " + stem + ".yaml --out " + stem + "-out --no-report");
-    EXPECT_EQ(result.exit_code, 0) << scenario << "\n" << result.out << result.err;
-    const json summary = json::parse(read_text(dir / (stem + "-out") / "summary.json"), nullptr, false);
-    EXPECT_EQ(summary.value("outcome", ""), "completed") << scenario;
-  }
-  ::unsetenv("WIPER_PLUGIN_PATH");
+  EXPECT_TRUE(fs::is_regular_file(kPrefix / "libexec" / "wiper" / "wiper-plugin-host"));
+  EXPECT_TRUE(fs::is_regular_file(kPrefix / "include" / "wiper" / "controller_abi.h"));
+  outside_directory("examples");
+  expect_examples_run(kPrefix / "bin" / "wiper", examples, WIPER_EXAMPLES_BUILD);
 }
 
 }  // namespace
