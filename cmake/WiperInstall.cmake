@@ -45,6 +45,16 @@ if(TARGET wiper_controller_sdk)
 endif()
 
 install(TARGETS wiper RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `cmake --build build --target installable`: everything the rules above (and
+# those of the subdirectories) copy, and nothing else (no tests, no
+# benchmarks); `cmake --install` and cpack build nothing themselves
+# (cmake/WiperPackage.cmake).
+add_custom_target(installable)
+add_dependencies(installable wiper wiper_core wiper_analytic)
+if(TARGET wiper-plugin-host)
+  add_dependencies(installable wiper-plugin-host)
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/models/ DESTINATION ${WIPER_INSTALL_MODELSDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/wiper/scenarios)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

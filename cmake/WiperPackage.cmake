@@ -7,8 +7,8 @@ set(WIPER_PACKAGE_MAINTAINER "wiper developers <wiper@example.org>"
     CACHE STRING "The Maintainer field of the Debian package (Name <address>)")
 
 # cpack (and `make install`) would otherwise build `all` first, the tests and
-# benchmarks included: they package what is built (the program and the
-# libraries it links: `cmake --build build --target wiper`).
+# benchmarks included: they package what is built (`cmake --build build
+# --target installable`, cmake/WiperInstall.cmake; scripts/setup.sh does).
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 set(CPACK_PACKAGE_NAME wiper)

@@ -3,7 +3,8 @@
 # when everything is present) and configures and builds the project in build/.
 #
 #   scripts/setup.sh            the main job: its packages, then only the wiper
-#                               program and the libraries it links (Release)
+#                               program and what installs with it (Release;
+#                               target installable: cmake --install build)
 #   scripts/setup.sh tests      also the tests' packages; configures the tests and
 #                               benchmarks on and builds everything (scripts/test.sh)
 #   scripts/setup.sh cluster    also Slurm and munge, install only: the one-node
@@ -87,8 +88,9 @@ if [ "$mode" = tests ]; then
 else
   # A fresh build directory is configured without the tests and benchmarks (so
   # that GoogleTest and Google Benchmark need not be installed); one that
-  # scripts/test.sh configured keeps them, and only the program is rebuilt.
+  # scripts/test.sh configured keeps them, and only the program is rebuilt
+  # (with what installs beside it).
   [ -f build/CMakeCache.txt ] || configure+=(-DWIPER_BUILD_TESTS=OFF -DWIPER_BUILD_BENCH=OFF)
   "${configure[@]}" >/dev/null
-  cmake --build build -j "$jobs" --target wiper
+  cmake --build build -j "$jobs" --target installable
 fi

@@ -52,11 +52,7 @@ target_compile_definitions(install_installed_tree_test PRIVATE
   WIPER_EXAMPLES_SOURCE="${examples_source}"
   WIPER_EXAMPLES_BUILD="${examples_build}")
 # Everything `cmake --install` copies must be built first.
-set(installed_targets wiper wiper_analytic wiper_core)
-if(TARGET wiper-plugin-host)
-  list(APPEND installed_targets wiper-plugin-host)
-endif()
-add_dependencies(install_installed_tree_test ${installed_targets})
+add_dependencies(install_installed_tree_test installable)
 gtest_discover_tests(install_installed_tree_test TEST_PREFIX install.
   PROPERTIES LABELS e2e FIXTURES_REQUIRED ${last_fixture} DISCOVERY_TIMEOUT 60)
 
@@ -87,6 +83,6 @@ target_compile_definitions(install_debian_package_test PRIVATE
   WIPER_CONSUMER_SOURCE="${CMAKE_CURRENT_SOURCE_DIR}/consumer"
   WIPER_CONSUMER_COMPILER="${CMAKE_CXX_COMPILER}"
   WIPER_CONSUMER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER}")
-add_dependencies(install_debian_package_test ${installed_targets})
+add_dependencies(install_debian_package_test installable)
 gtest_discover_tests(install_debian_package_test TEST_PREFIX install.
   PROPERTIES LABELS long FIXTURES_REQUIRED wiper_debian_package DISCOVERY_TIMEOUT 60)
