@@ -14,6 +14,15 @@ option(WIPER_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(WIPER_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(WIPER_WERROR "Treat warnings in the project's code as errors" OFF)
 
+# The installed layout (cmake/WiperInstall.cmake), known before the libraries
+# are defined: their include roots and the program's search for its meshes use it.
+include(GNUInstallDirs)
+set(WIPER_INSTALL_LIBRARY_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/wiper)
+set(WIPER_INSTALL_MODELSDIR ${CMAKE_INSTALL_DATADIR}/wiper/models)
+# Python modules (the analytic module `wiper`, the controller SDK
+# `wiper_control`): Debian's directory for its own python3.
+set(WIPER_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+    "Where the Python modules install, relative to the prefix")
 include(cmake/WiperTarget.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -36,6 +45,9 @@ add_subdirectory(render)
 add_subdirectory(src/cli)
 # The Python module `wiper` (docs/python.md), when pybind11 is installed.
 add_subdirectory(python/wiper_module)
+
+include(cmake/WiperInstall.cmake)
+include(cmake/WiperPackage.cmake)
 
 if(WIPER_BUILD_TESTS)
   enable_testing()

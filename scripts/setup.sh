@@ -3,7 +3,8 @@
 # when everything is present) and configures and builds the project in build/.
 #
 #   scripts/setup.sh            the main job: its packages, then only the wiper
-#                               program and the libraries it links (Release)
+#                               program and what installs with it (Release;
+#                               target installable: cmake --install build)
 #   scripts/setup.sh tests      also the tests' packages; configures the tests and
 #                               benchmarks on and builds everything (scripts/test.sh)
 #   scripts/setup.sh cluster    also Slurm and munge, install only: the one-node
@@ -37,6 +38,8 @@ main_packages=(
 # build also makes the Python module `wiper` when pybind11 is found
 # (docs/python.md): pybind11-dev and python3-dev build it, python3-numpy runs
 # it and its tests (the main job builds only the program and needs none).
+# dpkg-dev (dpkg-shlibdeps) and file let `cpack -G DEB` find the package's
+# Depends (tests/install, label long).
 test_packages=(
   libgtest-dev
   libgmock-dev
@@ -46,6 +49,8 @@ test_packages=(
   pybind11-dev
   python3-dev
   python3-numpy
+  dpkg-dev
+  file
 )
 # The one-node Slurm cluster that tests scripts/sweep_slurm.sh (label cluster).
 cluster_packages=(
@@ -89,8 +94,9 @@ if [ "$mode" = tests ]; then
 else
   # A fresh build directory is configured without the tests and benchmarks (so
   # that GoogleTest and Google Benchmark need not be installed); one that
-  # scripts/test.sh configured keeps them, and only the program is rebuilt.
+  # scripts/test.sh configured keeps them, and only the program is rebuilt
+  # (with what installs beside it).
   [ -f build/CMakeCache.txt ] || configure+=(-DWIPER_BUILD_TESTS=OFF -DWIPER_BUILD_BENCH=OFF)
   "${configure[@]}" >/dev/null
-  cmake --build build -j "$jobs" --target wiper
+  cmake --build build -j "$jobs" --target installable
 fi
