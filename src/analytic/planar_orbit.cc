@@ -4,8 +4,10 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 #include "analytic/planar_projection.h"
+#include "analytic/planar_saltation.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
 
@@ -27,12 +29,17 @@ std::string degrees(double radians) { return format_number(rad_to_deg(radians)) 
 
 }  // namespace
 
+const char* to_string(PlanarJacobian method) {
+  return method == PlanarJacobian::kSaltation ? "saltation" : "differences";
+}
+
 PlanarReturnMap::PlanarReturnMap(const PlanarModel& model, const SinusoidalOrbit& map_orbit,
                                  const PlanarSearch& search)
     : model_(model),
       map_(wedge_model_of(model), map_orbit, steps_for(map_orbit)),
       search_(search),
-      shift_s_(return_shift_s(map_orbit, steps_for(map_orbit))) {
+      shift_s_(return_shift_s(map_orbit, steps_for(map_orbit))),
+      omega_(map_orbit.kinematics.omega_radps) {
   model_.validate();
 }
 
@@ -40,20 +47,29 @@ double PlanarReturnMap::scale() const {
   return map_.fixed_point().head<3>().cwiseAbs().maxCoeff();
 }
 
-PlanarReturnMap::Result PlanarReturnMap::apply(const Eigen::Vector4d& x) const {
-  PlanarState state;
+PlanarReturnMap::Trace PlanarReturnMap::trace(const Eigen::Vector4d& x) const {
+  Trace trace;
+  trace.x = x;
+  trace.result = {false, x, {}};
   try {
-    state = to_planar_state(model_.geometry, map_.motions(), map_.to_state(x));
+    trace.start = to_planar_state(model_.geometry, map_.motions(), map_.to_state(x));
   } catch (const ParameterError& error) {
-    return {false, x, error.what()};
+    trace.result.reason = error.what();
+    return trace;
   }
+  PlanarState state = trace.start;
   Edge edge = Edge::kRight;
   for (int i = 0; i < steps(); ++i) {
-    const PlanarEvent event = next_impact(model_, map_.motions(), state, search_);
-    if (event.status != PlanarStatus::kImpact)
-      return {false, x, std::string(to_string(event.status)) + ": " + event.reason};
-    if (event.edge == edge)
-      return {false, x, std::string("hit the ") + to_string(edge) + " arm twice in a row"};
+    trace.impacts.push_back(next_impact(model_, map_.motions(), state, search_));
+    const PlanarEvent& event = trace.impacts.back();
+    if (event.status != PlanarStatus::kImpact) {
+      trace.result.reason = std::string(to_string(event.status)) + ": " + event.reason;
+      return trace;
+    }
+    if (event.edge == edge) {
+      trace.result.reason = std::string("hit the ") + to_string(edge) + " arm twice in a row";
+      return trace;
+    }
     edge = event.edge;
     state = event.state;
   }
@@ -62,16 +78,67 @@ PlanarReturnMap::Result PlanarReturnMap::apply(const Eigen::Vector4d& x) const {
   WedgeMapState projected = to_map_state(model_.geometry, state, edge);
   projected.t_s -= shift_s_;
   projected.edge = Edge::kRight;
-  return {true, map_.from_state(projected), {}};
+  trace.result = {true, map_.from_state(projected), {}};
+  return trace;
 }
 
-Eigen::Matrix4d PlanarReturnMap::jacobian(const Eigen::Vector4d& x, double relative_step) const {
+PlanarReturnMap::Result PlanarReturnMap::apply(const Eigen::Vector4d& x) const {
+  return trace(x).result;
+}
+
+Eigen::Matrix4d PlanarReturnMap::jacobian(const Eigen::Vector4d& x, PlanarJacobian method,
+                                          double relative_step) const {
+  return method == PlanarJacobian::kSaltation ? saltation_jacobian(x)
+                                              : difference_jacobian(x, relative_step);
+}
+
+Eigen::Matrix4d PlanarReturnMap::difference_jacobian(const Eigen::Vector4d& x,
+                                                     double relative_step) const {
   const VectorMap f = [this](const Eigen::VectorXd& y) -> Eigen::VectorXd {
     const Result result = apply(Eigen::Vector4d(y));
     if (!result.ok) return Eigen::Vector4d::Constant(std::numeric_limits<double>::quiet_NaN());
     return result.x;
   };
   return finite_difference_jacobian(f, x, Eigen::Vector4d::Constant(scale()), relative_step);
+}
+
+Eigen::Matrix4d PlanarReturnMap::saltation_jacobian(const Eigen::Vector4d& x) const {
+  return saltation_jacobian(trace(x));
+}
+
+Eigen::Matrix4d PlanarReturnMap::saltation_jacobian(const Trace& trace) const {
+  const Eigen::Matrix4d undefined =
+      Eigen::Matrix4d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (!trace.result.ok) return undefined;
+  // The section's coordinates (6.63) against the map state (Vr, Vn, R, t):
+  // x = (w/g Vr, w/g Vn, w^2/(pi g) R, w (t - t*)), a diagonal scaling.
+  const double w = omega_, g = model_.g_mps2;
+  const Eigen::Vector4d to_physical(g / w, g / w, kPi * g / (w * w), 1.0 / w);
+  Eigen::Matrix<double, 5, 4> chain =
+      to_planar_state_jacobian(model_.geometry, map_.motions(), map_.to_state(trace.x)) *
+      to_physical.asDiagonal();
+  double t = trace.start.t_s;
+  for (const PlanarEvent& impact : trace.impacts) {
+    ExtendedMatrix step;
+    try {
+      step = impact_saltation(model_, map_.motions(), impact) *
+             flight_jacobian(impact.state.t_s - t);
+    } catch (const std::domain_error&) {
+      return undefined;  // a graze: P is not differentiable there
+    }
+    chain = step * chain;
+    t = impact.state.t_s;
+  }
+  try {
+    chain = onto_impact_surface(model_, map_.motions(), trace.impacts.back()) * chain;
+  } catch (const std::domain_error&) {
+    return undefined;
+  }
+  // The time shift back to the reference instant is a constant: no derivative.
+  const Eigen::Matrix<double, 4, 5> projection =
+      to_physical.cwiseInverse().asDiagonal() *
+      to_map_state_jacobian(model_.geometry, trace.impacts.back().edge);
+  return projection * chain;
 }
 
 std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
@@ -88,7 +155,7 @@ std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
   if (!image.ok) return fail("the puck is lost from the start: " + image.reason);
   double residual = (image.x - x).norm() / scale;
   for (int iteration = 0;; ++iteration) {
-    const Eigen::Matrix4d jacobian = map.jacobian(x, settings.jacobian_step);
+    const Eigen::Matrix4d jacobian = map.jacobian(x, settings.jacobian, settings.jacobian_step);
     if (residual <= settings.residual_tolerance) {
       if (!jacobian.allFinite()) return fail("a perturbed return is lost at the fixed point");
       PlanarFixedPoint fixed;

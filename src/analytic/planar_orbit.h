@@ -14,8 +14,11 @@
 // one's mirror half a pattern later), two otherwise, as for B~.
 //
 // The exact fixed point is found by Newton's method on P(x) - x, started from
-// B~'s fixed point; its Jacobian (central differences of P) gives the
-// eigenvalues and the verdict.
+// B~'s fixed point; its Jacobian gives the eigenvalues and the verdict. The
+// Jacobian is in closed form by default: the section's lift, the flights and
+// the saltation matrices of the impacts (planar_saltation.h), and the
+// projection, multiplied along the return. Central differences of P remain as
+// the independent check (and the fallback to compare against).
 
 #include <Eigen/Dense>
 #include <optional>
@@ -29,6 +32,13 @@
 #include "analytic/wedge_orbits.h"
 
 namespace wiper::analytic {
+
+// How the return map's Jacobian is computed.
+enum class PlanarJacobian {
+  kSaltation,    // closed form through the impacts: one return, exact to rounding
+  kDifferences,  // central differences: eight more returns, error ~ 1e-7 relative
+};
+const char* to_string(PlanarJacobian method);
 
 class PlanarReturnMap {
  public:
@@ -44,9 +54,27 @@ class PlanarReturnMap {
     std::string reason;  // why not, when !ok (the puck was lost, grazed, stuck)
   };
   Result apply(const Eigen::Vector4d& x) const;
-  // Central differences of P at x, steps relative to scale(); NaN entries when
-  // a perturbed return fails.
-  Eigen::Matrix4d jacobian(const Eigen::Vector4d& x, double relative_step = 1e-6) const;
+
+  // One return from x with its impacts: `start` is x lifted to the plane, and
+  // `impacts` the events met (the last one not an impact when !result.ok).
+  struct Trace {
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();  // where the return starts
+    Result result;
+    PlanarState start;
+    std::vector<PlanarEvent> impacts;
+  };
+  Trace trace(const Eigen::Vector4d& x) const;
+
+  // dP/dx at x by `method`; NaN entries when the return (or, for differences,
+  // a perturbed return) fails.
+  Eigen::Matrix4d jacobian(const Eigen::Vector4d& x,
+                           PlanarJacobian method = PlanarJacobian::kSaltation,
+                           double relative_step = 1e-6) const;
+  // Central differences of P at x, steps relative to scale().
+  Eigen::Matrix4d difference_jacobian(const Eigen::Vector4d& x, double relative_step = 1e-6) const;
+  // The closed form: D(projection) Q_k S_k Phi_k ... S_1 Phi_1 D(lift).
+  Eigen::Matrix4d saltation_jacobian(const Eigen::Vector4d& x) const;
+  Eigen::Matrix4d saltation_jacobian(const Trace& trace) const;
 
   Eigen::Vector4d map_fixed_point() const { return map_.fixed_point(); }
   // The orbit's own size in these coordinates: residuals and steps are relative to it.
@@ -60,12 +88,14 @@ class PlanarReturnMap {
   OrbitReturnMap map_;
   PlanarSearch search_;
   double shift_s_;  // the time advance of one return (as for B~)
+  double omega_;    // the arms' frequency, which scales the section's coordinates
 };
 
 struct PlanarNewtonSettings {
   int max_iterations = 30;
   double residual_tolerance = 1e-10;  // |P(x) - x| / scale at convergence
-  double jacobian_step = 1e-6;        // relative central-difference step
+  PlanarJacobian jacobian = PlanarJacobian::kSaltation;
+  double jacobian_step = 1e-6;        // relative central-difference step (kDifferences)
 };
 
 struct PlanarFixedPoint {

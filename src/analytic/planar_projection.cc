@@ -50,4 +50,42 @@ PlanarState to_planar_state(const PlanarGeometry& geometry, const EdgeMotions& m
   return planar;
 }
 
+Eigen::Matrix<double, 5, 4> to_planar_state_jacobian(const PlanarGeometry& geometry,
+                                                     const EdgeMotions& motions,
+                                                     const WedgeMapState& state) {
+  const EdgePose nominal = nominal_pose(geometry, state.edge);
+  const EdgePose actual = edge_pose(geometry, motions, state.edge, state.t_s);
+  const double c = std::cos(geometry.theta_rad), s = std::sin(geometry.theta_rad);
+  const double r = geometry.puck_radius_m;
+  const double slope = actual.direction.dot(nominal.direction);
+  const Eigen::Vector2d offset = actual.pivot + r * actual.normal - virtual_vertex(geometry);
+  const double sigma = (state.R * c - offset.dot(nominal.direction)) / slope;
+  // The arm turns rigidly at w: d/dt of its direction a is w J a, J a quarter turn.
+  const double w = actual.angular_rate_radps;
+  const Eigen::Vector2d direction_dot = w * Eigen::Vector2d(-actual.direction.y(), actual.direction.x());
+  const Eigen::Vector2d normal_dot = w * Eigen::Vector2d(-actual.normal.y(), actual.normal.x());
+  // sigma slope = R c - offset . d_nominal, differentiated in t.
+  const double sigma_dot =
+      -(r * normal_dot.dot(nominal.direction) + sigma * direction_dot.dot(nominal.direction)) / slope;
+  Eigen::Matrix<double, 5, 4> jacobian = Eigen::Matrix<double, 5, 4>::Zero();
+  jacobian.block<2, 1>(0, 2) = (c / slope) * actual.direction;                          // d p / d R
+  jacobian.block<2, 1>(0, 3) = sigma_dot * actual.direction + sigma * direction_dot +   // d p / d t
+                               r * normal_dot;
+  jacobian.block<2, 1>(2, 0) = c * nominal.direction;  // d v / d Vr
+  jacobian.block<2, 1>(2, 1) = s * nominal.normal;     // d v / d Vn
+  jacobian(4, 3) = 1.0;
+  return jacobian;
+}
+
+Eigen::Matrix<double, 4, 5> to_map_state_jacobian(const PlanarGeometry& geometry, Edge edge) {
+  const EdgePose nominal = nominal_pose(geometry, edge);
+  const double c = std::cos(geometry.theta_rad), s = std::sin(geometry.theta_rad);
+  Eigen::Matrix<double, 4, 5> jacobian = Eigen::Matrix<double, 4, 5>::Zero();
+  jacobian.block<1, 2>(0, 2) = nominal.direction.transpose() / c;  // Vr = v . d / cos(theta)
+  jacobian.block<1, 2>(1, 2) = nominal.normal.transpose() / s;     // Vn = v . n / sin(theta)
+  jacobian.block<1, 2>(2, 0) = nominal.direction.transpose() / c;  // R = (p - O) . d / cos(theta)
+  jacobian(3, 4) = 1.0;
+  return jacobian;
+}
+
 }  // namespace wiper::analytic

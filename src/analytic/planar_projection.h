@@ -40,4 +40,13 @@ WedgeMapState to_map_state(const PlanarGeometry& geometry, const PlanarState& st
 PlanarState to_planar_state(const PlanarGeometry& geometry, const EdgeMotions& motions,
                             const WedgeMapState& state);
 
+// Their derivatives, for the return map's closed-form Jacobian (planar_saltation.h):
+// d(p_x, p_y, v_x, v_y, t) / d(Vr, Vn, R, t) of to_planar_state at `state` (the
+// centre slides along the turning arm as t changes), and d(Vr, Vn, R, t) /
+// d(p_x, p_y, v_x, v_y, t) of to_map_state on `edge` (linear).
+Eigen::Matrix<double, 5, 4> to_planar_state_jacobian(const PlanarGeometry& geometry,
+                                                     const EdgeMotions& motions,
+                                                     const WedgeMapState& state);
+Eigen::Matrix<double, 4, 5> to_map_state_jacobian(const PlanarGeometry& geometry, Edge edge);
+
 }  // namespace wiper::analytic
