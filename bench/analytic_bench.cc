@@ -139,12 +139,34 @@ void BM_MapFixedPointSpectrum(benchmark::State& bench) {
 }
 BENCHMARK(BM_MapFixedPointSpectrum)->Unit(benchmark::kMicrosecond);
 
+// The exact return map's Jacobian at its fixed point (planar_orbit.h), by
+// argument: 0 central differences, 1 the closed form through the impacts
+// (saltation matrices, the default); each the other's baseline.
+PlanarJacobian jacobian_method(const benchmark::State& bench) {
+  return bench.range(0) == 0 ? PlanarJacobian::kDifferences : PlanarJacobian::kSaltation;
+}
+
+void BM_PlanarJacobian(benchmark::State& bench) {
+  const PlanarModel model = machine_model(40.0, 0.7);
+  const PlanarFixedPoint fixed = planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega);
+  const PlanarReturnMap map(model, sinusoidal_orbit(wedge_model_of(model), Actuation::kRotational,
+                                                    {1, 1}, deg_to_rad(9.0), kOmega));
+  const PlanarJacobian method = jacobian_method(bench);
+  for (auto _ : bench) benchmark::DoNotOptimize(map.jacobian(fixed.x, method));
+  bench.SetLabel(to_string(method));
+}
+BENCHMARK(BM_PlanarJacobian)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 void BM_PlanarFixedPointSpectrum(benchmark::State& bench) {
   const PlanarModel model = machine_model(40.0, 0.7);
+  PlanarNewtonSettings newton;
+  newton.jacobian = jacobian_method(bench);
   for (auto _ : bench)
-    benchmark::DoNotOptimize(planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega));
+    benchmark::DoNotOptimize(
+        planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega, std::nullopt, newton));
+  bench.SetLabel(to_string(newton.jacobian));
 }
-BENCHMARK(BM_PlanarFixedPointSpectrum)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanarFixedPointSpectrum)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // One theta of Fig. 6.5(a) at e = 0.7 (the exact figure has 33 thetas x 3 e
 // values at its default resolution: multiply by 99 for the whole figure).
@@ -162,10 +184,35 @@ void BM_PlanarRegionColumn(benchmark::State& bench) {
   PlanarScanSettings settings;
   settings.max_amplitude = deg_to_rad(60.0);
   settings.samples = 40;
+  settings.newton.jacobian = jacobian_method(bench);
   for (auto _ : bench)
     benchmark::DoNotOptimize(planar_stable_amplitudes(model, {1, 1}, settings, kOmega));
+  bench.SetLabel(to_string(settings.newton.jacobian));
 }
-BENCHMARK(BM_PlanarRegionColumn)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanarRegionColumn)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The whole exact Fig. 6.5(a) as `wiper analytic region 6.5a --model planar
+// --puck-radius-m 0.03 --pivot-separation-m 0.1` computes it (B~'s region
+// aside): e = 0.5, 0.7, 0.9, theta 5-85 deg in steps of 2.5, 40 amplitude
+// samples per theta refined by bisection, arms 100 m long. The goal:
+// under 2 minutes on one core.
+void BM_PlanarRegionFigure65a(benchmark::State& bench) {
+  PlanarScanSettings settings;
+  settings.max_amplitude = deg_to_rad(60.0);
+  settings.samples = 40;
+  settings.newton.jacobian = jacobian_method(bench);
+  for (auto _ : bench) {
+    for (double e : {0.5, 0.7, 0.9}) {
+      for (int i = 0; i <= 32; ++i) {
+        PlanarModel model = machine_model(5.0 + 2.5 * i, e);
+        model.geometry.edge_length_m = 100.0;
+        benchmark::DoNotOptimize(planar_stable_amplitudes(model, {1, 1}, settings, kOmega));
+      }
+    }
+  }
+  bench.SetLabel(to_string(settings.newton.jacobian));
+}
+BENCHMARK(BM_PlanarRegionFigure65a)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(2);
 
 }  // namespace
 }  // namespace wiper::analytic
