@@ -141,6 +141,35 @@ Eigen::Matrix4d PlanarReturnMap::saltation_jacobian(const Trace& trace) const {
   return projection * chain;
 }
 
+namespace {
+
+double contact_from_pivot(const PlanarModel& model, const EdgeMotions& motions, Edge edge,
+                          const PlanarState& state) {
+  const EdgePose pose = edge_pose(model.geometry, motions, edge, state.t_s);
+  return (state.position - model.geometry.puck_radius_m * pose.normal - pose.pivot)
+      .dot(pose.direction);
+}
+
+}  // namespace
+
+std::optional<PlanarOrbitImpacts> planar_orbit_impacts(const PlanarReturnMap& map,
+                                                       const SinusoidalOrbit& map_orbit,
+                                                       const Eigen::Vector4d& x) {
+  const PlanarReturnMap::Trace trace = map.trace(x);
+  if (!trace.result.ok) return std::nullopt;
+  const PlanarEvent& left = trace.impacts.front();  // a return starts on the right arm
+  const EdgeMotions& motions = map.map().motions();
+  PlanarOrbitImpacts impacts;
+  impacts.time_s[0] = trace.start.t_s;
+  impacts.time_s[1] = left.state.t_s;
+  impacts.map_time_s[0] = map.map().to_state(map.map_fixed_point()).t_s;
+  impacts.map_time_s[1] = impacts.map_time_s[0] + map_orbit.kinematics.flight_right_s;
+  impacts.contact_m[0] = contact_from_pivot(map.model(), motions, Edge::kRight, trace.start);
+  impacts.contact_m[1] = contact_from_pivot(map.model(), motions, Edge::kLeft, left.state);
+  impacts.pattern_s = map_orbit.kinematics.flight_right_s + map_orbit.kinematics.flight_left_s;
+  return impacts;
+}
+
 std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
                                               const Eigen::Vector4d& start,
                                               const PlanarNewtonSettings& settings,

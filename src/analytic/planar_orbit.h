@@ -91,6 +91,20 @@ class PlanarReturnMap {
   double omega_;    // the arms' frequency, which scales the section's coordinates
 };
 
+// Where and when the exact orbit through the section point x meets the arms
+// over one return: its right impact (x itself) and the next, on the left arm,
+// beside B~'s impacts of the same orbit label, in the return map's time.
+struct PlanarOrbitImpacts {
+  double time_s[2] = {0, 0};      // right, left: the exact impact instants
+  double map_time_s[2] = {0, 0};  // B~'s
+  double contact_m[2] = {0, 0};   // the contact point's distance from the arm's pivot
+  double pattern_s = 0;  // from a right impact to the next right one (as for B~)
+};
+// nullopt when the return from x fails.
+std::optional<PlanarOrbitImpacts> planar_orbit_impacts(const PlanarReturnMap& map,
+                                                       const SinusoidalOrbit& map_orbit,
+                                                       const Eigen::Vector4d& x);
+
 struct PlanarNewtonSettings {
   int max_iterations = 30;
   double residual_tolerance = 1e-10;  // |P(x) - x| / scale at convergence

@@ -39,7 +39,16 @@ struct SweepRequest {
   bool no_report = false;
   bool json = false;
   int refine = -1;  // LEVELS of an adaptive sweep (refinement.h); -1: a plain sweep
+  std::string analytic_model;  // map | planar: overrides the file's map.model; empty keeps it
 };
+
+// The sweep file, with --analytic-model (whose verdict the map scores against) applied.
+sweep::SweepSpec load(const SweepRequest& request) {
+  sweep::SweepSpec spec = sweep::load_sweep(request.sweep_file);
+  if (request.analytic_model == "planar") spec.map.model = sweep::AnalyticModel::kPlanar;
+  if (request.analytic_model == "map") spec.map.model = sweep::AnalyticModel::kMap;
+  return spec;
+}
 
 fs::path output_directory(const SweepRequest& request, const sweep::SweepSpec& spec) {
   return request.out_dir.empty() ? fs::path(spec.output_directory) : request.out_dir;
@@ -76,7 +85,7 @@ std::string refinement_text(const json& refinement) {
 }
 
 int merge(const SweepRequest& request) {
-  const sweep::SweepSpec spec = sweep::load_sweep(request.sweep_file);
+  const sweep::SweepSpec spec = load(request);
   const fs::path dir = output_directory(request, spec);
   if (request.refine >= 0) {
     const sweep::RefinedGrid grid = sweep::refined_grid(spec, request.refine);
@@ -163,7 +172,7 @@ int refined_run(const SweepRequest& request, const sweep::SweepSpec& spec, const
 }
 
 int sweep_run(const SweepRequest& request) {
-  const sweep::SweepSpec spec = sweep::load_sweep(request.sweep_file);
+  const sweep::SweepSpec spec = load(request);
   const sweep::Shard shard = sweep::parse_shard(request.shard);
   const int jobs = request.jobs > 0 ? request.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   sweep::SweepRunOptions options;
@@ -211,6 +220,9 @@ void register_sweep_command(CLI::App& parent, std::function<int()>& action) {
   command->add_option("--refine", request->refine,
                       "adaptive: halve the map's grid LEVELS times where neighbouring cells disagree")
       ->check(CLI::Range(0, sweep::kMaxRefineLevels));
+  command->add_option("--analytic-model", request->analytic_model,
+                      "score the map against B~ (map) or the exact planar model (planar); default: map.model")
+      ->check(CLI::IsMember({"map", "planar"}));
 
   auto merge_request = std::make_shared<SweepRequest>();
   CLI::App* merge_command = command->add_subcommand("merge", "Merge the finished cells of a (sharded) sweep");
@@ -223,6 +235,9 @@ void register_sweep_command(CLI::App& parent, std::function<int()>& action) {
   merge_command->add_flag("--json", merge_request->json, "print machine-readable JSON");
   merge_command->add_option("--refine", merge_request->refine, "merge an adaptive sweep of LEVELS levels")
       ->check(CLI::Range(0, sweep::kMaxRefineLevels));
+  merge_command->add_option("--analytic-model", merge_request->analytic_model,
+                            "score the map against B~ (map) or the exact planar model (planar); default: map.model")
+      ->check(CLI::IsMember({"map", "planar"}));
   merge_command->callback([&action, merge_request] { action = [merge_request] { return merge(*merge_request); }; });
 
   command->callback([&action, request, command] {

@@ -64,6 +64,11 @@ std::string series_csv(const std::vector<std::pair<double, double>>& points) {
   return text;
 }
 
+// The pivot separation as the title states it: per cell when derived.
+std::string derive_text(const Derivations& derive, double pivot_separation_m) {
+  return derive.lever_exact_pivots ? std::string("2 r cos(theta)") : format_number(pivot_separation_m) + " m";
+}
+
 bool has_points(const std::vector<std::pair<double, double>>& points) {
   return std::any_of(points.begin(), points.end(), [](const auto& p) { return !std::isnan(p.second); });
 }
@@ -93,6 +98,16 @@ const PlannedCell& planned_cell(const std::vector<PlannedCell>& plan, int index)
 }  // namespace
 
 std::string simulated_class(const CellResult& c, double tolerance) {
+  OrbitFigures recorded;
+  for (int edge = 0; edge < 2; ++edge) {
+    recorded.flight_after_s[edge] = c.steady.predicted_flight_after_s[edge];
+    recorded.position_m[edge] = c.steady.predicted_position_m[edge];
+    recorded.phase_rad[edge] = c.steady.predicted_phase_rad[edge];
+  }
+  return simulated_class(c, recorded, tolerance);
+}
+
+std::string simulated_class(const CellResult& c, const OrbitFigures& orbit, double tolerance) {
   if (c.verdict == "completed") return "not-settled";
   if (c.verdict != "stabilised") return c.verdict;
   const runner::SteadyState& s = c.steady;
@@ -108,9 +123,9 @@ std::string simulated_class(const CellResult& c, double tolerance) {
     if (!(std::abs(error) <= allowed)) on_orbit = false;
   };
   for (int edge = 0; edge < 2; ++edge) {
-    check(s.flight_after_mean_s[edge], s.predicted_flight_after_s[edge], tolerance, false);
-    check(s.position_mean_m[edge], s.predicted_position_m[edge], tolerance, false);
-    check(s.phase_mean_rad[edge], s.predicted_phase_rad[edge], 2.0 * kPi * tolerance, true);
+    check(s.flight_after_mean_s[edge], orbit.flight_after_s[edge], tolerance, false);
+    check(s.position_mean_m[edge], orbit.position_m[edge], tolerance, false);
+    check(s.phase_mean_rad[edge], orbit.phase_rad[edge], 2.0 * kPi * tolerance, true);
   }
   if (!predicted) check(s.flight_mean_s, s.predicted_flight_s, tolerance, false);
   return on_orbit ? "on-orbit" : "other-orbit";
@@ -129,6 +144,9 @@ std::vector<MapCell> map_cells(const SweepSpec& spec, const std::vector<PlannedC
       if (const auto point = orbit_point(planned_cell(plan, c.index).scenario)) {
         cell.has_prediction = true;
         cell.analytic = predict(spec.map, *point);
+        // The exact model's orbit is not B~'s (its impacts are elsewhere when
+        // the pivots are apart): on the orbit means on the exact one then.
+        if (cell.analytic.orbit) cell.simulated = simulated_class(c, *cell.analytic.orbit, spec.map.orbit_tolerance);
         cell.agrees = (cell.simulated == "on-orbit") == cell.analytic.stable;
       }
     }
@@ -167,7 +185,7 @@ json agreement_summary(const std::vector<MapCell>& cells) {
 }
 
 std::vector<RegionColumn> analytic_region(const MapSpec& map, const OrbitPoint& base, double x0, double x1,
-                                          double y0, double y1, int columns, int rows) {
+                                          double y0, double y1, int columns, int rows, const Derivations& derive) {
   std::vector<RegionColumn> region;
   for (int i = 0; i < columns; ++i) {
     RegionColumn column;
@@ -177,6 +195,8 @@ std::vector<RegionColumn> analytic_region(const MapSpec& map, const OrbitPoint& 
     const auto at = [&](double y) {
       OrbitPoint p = point;
       set_axis_value(p, map.y_key, y);
+      // B~'s verdict does not depend on the frequency or the geometry; the exact one does.
+      if (map.model == AnalyticModel::kPlanar) p = follow_derivations(derive, map, p);
       return predict(map, p);
     };
     const auto stable = [&](double y) { return at(y).stable; };
@@ -232,7 +252,11 @@ std::vector<std::string> write_stability_map(const SweepSpec& spec, const std::v
   if (region_drawable && base) {
     // Period-two orbits solve the phase relation at every point: a coarser grid.
     const bool period_two = spec.map.analytic == AnalyticRegion::kPeriodTwo;
-    const auto region = analytic_region(spec.map, *base, x0, x1, y0, y1, period_two ? 61 : 121, period_two ? 91 : 181);
+    // The exact model solves Newton's method at every point: coarser still.
+    const bool exact = spec.map.model == AnalyticModel::kPlanar;
+    const int columns = exact ? (period_two ? 49 : 81) : (period_two ? 61 : 121);
+    const int rows = exact ? (period_two ? 73 : 97) : (period_two ? 91 : 181);
+    const auto region = analytic_region(spec.map, *base, x0, x1, y0, y1, columns, rows, spec.derive);
     std::vector<std::pair<double, double>> lower, upper, extra, existence;
     for (const RegionColumn& column : region) {
       // An interval cut by the plot's border has no edge there: no line along the border.
@@ -275,7 +299,13 @@ std::vector<std::string> write_stability_map(const SweepSpec& spec, const std::v
   figure.title = spec.name;
   if (spec.map.analytic != AnalyticRegion::kNone) {
     figure.title.append(": (n, m) = (").append(std::to_string(spec.map.n)).append(", ");
-    figure.title.append(std::to_string(spec.map.m)).append(") over the analytic region of B~ (6.60)");
+    figure.title.append(std::to_string(spec.map.m));
+    if (spec.map.model == AnalyticModel::kPlanar && base) {
+      figure.title.append(") over the exact planar model's region (r = ").append(format_number(base->puck_radius_m));
+      figure.title.append(" m, d = ").append(derive_text(spec.derive, base->pivot_separation_m)).append(")");
+    } else {
+      figure.title.append(") over the analytic region of B~ (6.60)");
+    }
   }
   figure.x_label = axis_label(spec.map.x_key);
   figure.y_label = axis_label(spec.map.y_key);

@@ -27,6 +27,9 @@ namespace wiper::sweep {
 //   not-settled   ran to the end without settling
 //   lost, fault, refused, crashed
 std::string simulated_class(const CellResult& cell, double orbit_tolerance);
+// The same against another orbit's figures (the exact model's) than the
+// record's predicted ones (B~'s).
+std::string simulated_class(const CellResult& cell, const OrbitFigures& orbit, double orbit_tolerance);
 
 struct MapCell {
   int index = 0;
@@ -51,9 +54,12 @@ struct RegionColumn {
   std::vector<std::pair<double, double>> stable;   // stable y intervals, refined by bisection
 };
 
-// The region over [x0, x1] x [y0, y1], the other coordinates from `base`.
+// The region over [x0, x1] x [y0, y1], the other coordinates from `base`;
+// for the exact model (map.model planar) each point's frequency and pivots
+// follow `derive`, as the cells' do.
 std::vector<RegionColumn> analytic_region(const MapSpec& map, const OrbitPoint& base, double x0, double x1,
-                                          double y0, double y1, int columns, int rows);
+                                          double y0, double y1, int columns, int rows,
+                                          const Derivations& derive = {});
 
 // Writes map.csv, the region's edge files and (draw) stability_map.{gp,png,svg}.
 // Returns the files written, relative to `out_dir`.

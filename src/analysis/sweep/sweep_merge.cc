@@ -99,7 +99,7 @@ MergeReport merge_sweep(const SweepSpec& spec, const std::vector<PlannedCell>& p
              {"verdicts", verdicts}};
   if (!spec.map.x_key.empty() && !spec.map.y_key.empty()) {
     const std::vector<MapCell> cells = map_cells(spec, plan, collected.cells);
-    summary["map"] = {{"x", spec.map.x_key}, {"y", spec.map.y_key}, {"analytic", to_string(spec.map.analytic)}};
+    summary["map"] = {{"x", spec.map.x_key}, {"y", spec.map.y_key}, {"analytic", to_string(spec.map.analytic)}, {"model", to_string(spec.map.model)}};
     if (spec.map.analytic != AnalyticRegion::kNone) summary["map"]["agreement"] = agreement_summary(cells);
     const auto files = write_stability_map(spec, plan, cells, out_dir, draw);
     report.files.insert(report.files.end(), files.begin(), files.end());

@@ -148,7 +148,7 @@ Derivations read_derive(const MapReader& root) {
 }
 
 MapSpec read_map(const MapReader& root, const std::vector<std::string>& varied) {
-  const MapReader map(root.get("map"), "map", {"x", "y", "analytic", "n", "m", "orbit_tolerance"},
+  const MapReader map(root.get("map"), "map", {"x", "y", "analytic", "model", "n", "m", "orbit_tolerance"},
                       root.where());
   MapSpec spec;
   spec.x_key = map.text("x", varied.size() > 0 ? varied[0] : "");
@@ -162,6 +162,8 @@ MapSpec read_map(const MapReader& root, const std::vector<std::string>& varied) 
   spec.analytic = analytic == "period-one"   ? AnalyticRegion::kPeriodOne
                   : analytic == "period-two" ? AnalyticRegion::kPeriodTwo
                                              : AnalyticRegion::kNone;
+  spec.model = map.choice("model", {"map", "planar"}, "map") == "planar" ? AnalyticModel::kPlanar
+                                                                         : AnalyticModel::kMap;
   spec.n = static_cast<int>(map.integer("n", 1, 50, spec.analytic == AnalyticRegion::kPeriodTwo ? 2 : 1));
   spec.m = static_cast<int>(map.integer("m", 1, 50, 1));
   if (spec.m > spec.n) map.fail("m", "m = " + std::to_string(spec.m) + " is above n = " + std::to_string(spec.n), "1 <= m <= n");
@@ -180,6 +182,10 @@ MapSpec read_map(const MapReader& root, const std::vector<std::string>& varied) 
 
 const char* to_string(AnalyticRegion region) {
   return enum_name<AnalyticRegion::kPeriodTwo>(region, {"none", "period-one", "period-two"});
+}
+
+const char* to_string(AnalyticModel model) {
+  return enum_name<AnalyticModel::kPlanar>(model, {"map", "planar"});
 }
 
 std::string flow_text(const Node& node) {

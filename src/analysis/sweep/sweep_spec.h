@@ -72,9 +72,20 @@ enum class AnalyticRegion {
 };
 const char* to_string(AnalyticRegion region);
 
+// Whose verdict: the small-amplitude map B~ (6.60), or the exact planar model
+// (5.1)-(5.2) driven by B~'s orbit's arm motions, at each cell's own geometry
+// (pivot separation, puck radius, arm length) and frequency
+// (analytic/planar_region.h).
+enum class AnalyticModel {
+  kMap,
+  kPlanar,
+};
+const char* to_string(AnalyticModel model);
+
 struct MapSpec {
   std::string x_key, y_key;  // scenario keys along the axes; default: the grid's first two
   AnalyticRegion analytic = AnalyticRegion::kNone;
+  AnalyticModel model = AnalyticModel::kMap;
   int n = 1, m = 1;          // the orbit
   // A stabilised cell is on the analytic orbit when its flights and impact
   // positions are this close (relative) to the orbit's, and its impact phases

@@ -129,6 +129,17 @@ TEST(SweepSpec, PeriodTwoMapDefaultsToTheFirstPeriodTwoOrbit) {
   EXPECT_EQ(spec.map.analytic, AnalyticRegion::kPeriodTwo);
   EXPECT_EQ(spec.map.n, 2);
   EXPECT_EQ(spec.map.m, 1);
+  EXPECT_EQ(spec.map.model, AnalyticModel::kMap);  // B~ unless asked otherwise
+}
+
+TEST(SweepSpec, MapModelChoosesTheExactPlanarModel) {
+  const SweepSpec spec =
+      parse("base: b.yaml\ngrid: {a: [1], b: [2]}\nmap: {analytic: period-one, model: planar}\n");
+  EXPECT_EQ(spec.map.model, AnalyticModel::kPlanar);
+  const std::string refused =
+      refusal("base: b.yaml\ngrid: {a: [1], b: [2]}\nmap: {analytic: period-one, model: exact}\n");
+  EXPECT_NE(refused.find("dir/s.yaml:3"), std::string::npos) << refused;
+  EXPECT_NE(refused.find("planar"), std::string::npos) << refused;
 }
 
 }  // namespace
