@@ -4,6 +4,8 @@
 #
 #   scripts/reproduce.sh FIGURE [OUT_DIR]    FIGURE: 4.3 4.4 4.5 6.5 6.6 6.8 7.1 or all
 #   scripts/reproduce.sh acceleration        the positive-impact-acceleration hypothesis
+#   scripts/reproduce.sh exact-loop          the ideal physics sweeps of 6.5 and 6.8 scored
+#                                            against B~'s region and the exact planar model's
 #
 # Each figure's outputs (run directories, CSV, PNG, SVG) go to OUT_DIR/FIGURE
 # (default out/reproduce). The physics sweeps of 6.5 and 6.8 take minutes;
@@ -11,12 +13,36 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 wiper=${WIPER:-$root/build/wiper}
-figure=${1:?usage: $0 FIGURE [OUT_DIR]  (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)}
+figure=${1:?usage: $0 FIGURE [OUT_DIR]  (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration exact-loop all)}
 out=${2:-out/reproduce}
 scenarios=$root/scenarios
 
 # A run that ends with a lost puck (exit 3) is a result, not a failure.
 run() { "$wiper" run "$@" || [ $? -eq 3 ]; }
+
+# A physics sweep in ideal mode scored twice from the same cells: against B~'s
+# region (DIR/NAME) and against the exact planar model's at each cell's own
+# geometry and frequency (DIR/NAME-exact, sweep merge --analytic-model planar).
+sweep_both_models() {
+  local sweep=$1 dir=$2 name
+  name=$(basename "$sweep" .yaml)
+  "$wiper" sweep "$sweep" --out "$dir/$name" --jobs "$(nproc)"
+  "$wiper" sweep merge "$sweep" --from "$dir/$name" --out "$dir/$name-exact" --analytic-model planar
+}
+
+# The same sweep with each cell run for 1000 impacts instead of 100 (a copy of
+# the file with stop.impacts and stop.duration_s set, its base made absolute).
+sweep_long_window() {
+  local sweep=$1 dir=$2 name copy
+  name=$(basename "$sweep" .yaml)
+  copy=$dir/$name-1000.yaml
+  mkdir -p "$dir"
+  sed -e "s|^base: \.\./|base: $root/|" -e "s|^base: fig_|base: $root/sweeps/fig_|" \
+    -e '/^  stop.impacts: /d' -e '/^  stop.duration_s: /d' \
+    -e 's/^set:$/set:\n  stop.impacts: 1000\n  stop.duration_s: 2000/' \
+    -e 's/^name: \(.*\)/name: \1-1000/' "$sweep" > "$copy"
+  sweep_both_models "$copy" "$dir"
+}
 
 reproduce() {
   local dir=$out/$1
@@ -39,6 +65,10 @@ reproduce() {
       if [ -f "$root/sweeps/fig_6_5_physics.yaml" ]; then
         "$wiper" sweep "$root/sweeps/fig_6_5_physics.yaml" --out "$dir/physics-sweep" --jobs "$(nproc)"
         "$wiper" sweep "$root/sweeps/fig_6_5_physics_lever.yaml" --out "$dir/physics-sweep-lever" --jobs "$(nproc)"
+        # Ideal mode, machine and lever-exact geometry, against B~ and the exact model.
+        sweep_both_models "$root/sweeps/fig_6_5_physics_ideal.yaml" "$dir"
+        "$wiper" sweep merge "$root/sweeps/fig_6_5_physics_lever.yaml" --from "$dir/physics-sweep-lever" \
+          --out "$dir/physics-sweep-lever-exact" --analytic-model planar
       fi ;;
     6.6)  # the square wedge's regions over e, and the (1, 1) and (2, 1) orbits swept on the map.
       "$wiper" analytic region 6.6 --out "$dir/analytic"
@@ -52,6 +82,10 @@ reproduce() {
       for sweep in fig_6_8_map fig_6_8_physics fig_6_8_physics_lever fig_6_8_spin_frictionless fig_6_8_spin_friction; do
         "$wiper" sweep "$root/sweeps/$sweep.yaml" --out "$dir/$sweep" --jobs "$(nproc)"
       done
+      # Ideal mode, machine and lever-exact geometry, scored against the exact model too.
+      sweep_both_models "$root/sweeps/fig_6_8_physics_ideal.yaml" "$dir"
+      "$wiper" sweep merge "$root/sweeps/fig_6_8_physics_lever.yaml" --from "$dir/fig_6_8_physics_lever" \
+        --out "$dir/fig_6_8_physics_lever-exact" --analytic-model planar
       run "$scenarios/wiper_period_two_open_loop.yaml" --out "$dir/map"
       # The machine's geometry (pivots 10 cm apart, a 3 cm puck) and the lever-exact one
       # (d = 2 r cos theta, where the map's lever arm is the disc's).
@@ -94,7 +128,12 @@ reproduce() {
           --set 'reference.segments=[{from_impact: 1, flight_times_s: [0.9090909090909091]}]' --set stop.impacts=300 \
           --set controller.parameters.impact_acceleration_sign=$sign --out "$dir/wiper-physics-sign$sign"
       done ;;
-    *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration all)" >&2; exit 2 ;;
+    exact-loop)  # item by item: the ideal physics against the exact planar model (docs/sweeps.md).
+      for sweep in fig_6_5_physics_ideal fig_6_5_physics_lever fig_6_8_physics_ideal fig_6_8_physics_lever; do
+        sweep_both_models "$root/sweeps/$sweep.yaml" "$dir"
+        sweep_long_window "$root/sweeps/$sweep.yaml" "$dir/window-1000"
+      done ;;
+    *) echo "unknown figure $1 (4.3 4.4 4.5 6.5 6.6 6.8 7.1 acceleration exact-loop all)" >&2; exit 2 ;;
   esac
   echo "figure $1: $dir"
 }
