@@ -109,6 +109,16 @@ void add_model_options(CLI::App& command, ModelOptions& options) {
       ->capture_default_str();
   command.add_option("--rho", options.rho,
                      "energy split rho of a period-two orbit (6.44); default: from (6.52)");
+  command
+      .add_option("--jacobian", options.jacobian,
+                  "planar: the return map's Jacobian in closed form through the impacts "
+                  "(saltation) or by central differences (differences)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, analytic::PlanarJacobian>{
+              {"saltation", analytic::PlanarJacobian::kSaltation},
+              {"differences", analytic::PlanarJacobian::kDifferences}},
+          CLI::ignore_case))
+      ->default_str("saltation");
 }
 
 }  // namespace wiper::cli

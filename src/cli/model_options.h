@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analytic/planar_model.h"
+#include "analytic/planar_orbit.h"
 #include "analytic/wedge_model.h"
 #include "analytic/wedge_orbits.h"
 
@@ -37,6 +38,8 @@ struct ModelOptions {
   double pivot_separation_m = 0.0;
   double puck_radius_m = 0.0;
   double arm_length_m = 1.2;
+  // How the exact return map's Jacobian is computed (fixed-point --model planar).
+  analytic::PlanarJacobian jacobian = analytic::PlanarJacobian::kSaltation;
 
   double gravity() const;
   analytic::WedgeModel wedge_model() const;  // validated

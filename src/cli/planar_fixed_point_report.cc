@@ -13,8 +13,10 @@ Json planar_fixed_point_report(const ModelOptions& options) {
   const PlanarModel model = options.planar_model();
   const OrbitLabel label = options.label();
   const double amplitude = options.amplitude();
+  PlanarNewtonSettings newton;
+  newton.jacobian = options.jacobian;
   const PlanarFixedPoint fixed =
-      planar_fixed_point(model, label, amplitude, options.omega_radps, options.rho);
+      planar_fixed_point(model, label, amplitude, options.omega_radps, options.rho, newton);
   const SinusoidalOrbit orbit = sinusoidal_orbit(wedge_model_of(model), Actuation::kRotational,
                                                  label, amplitude, options.omega_radps, options.rho);
   const PlanarReturnMap map(model, orbit);
@@ -31,7 +33,8 @@ Json planar_fixed_point_report(const ModelOptions& options) {
                           {"amplitude_deg", rad_to_deg(amplitude)},
                           {"pivot_separation_m", model.geometry.pivot_separation_m},
                           {"puck_radius_m", model.geometry.puck_radius_m},
-                          {"arm_length_m", model.geometry.edge_length_m}};
+                          {"arm_length_m", model.geometry.edge_length_m},
+                          {"jacobian", to_string(newton.jacobian)}};
   add_quantity(report, "impacts per return", fixed.steps, "", "");
   add_quantity(report, "Newton steps", fixed.iterations, "", "");
   add_quantity(report, "Newton residual |P(x) - x| / |x|", fixed.residual, "", "");

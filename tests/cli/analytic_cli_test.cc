@@ -78,6 +78,15 @@ TEST(WiperCli, PlanarFixedPointAsJson) {
   }
   EXPECT_NEAR(exact_r, map_r, 1e-9 * map_r);
   EXPECT_NEAR(report["spectral_radius"].get<double>(), 0.8394, 1e-3);  // B~: 0.9214
+  EXPECT_EQ(report["parameters"]["jacobian"], "saltation");  // the closed form by default
+  // The finite-difference Jacobian, asked for, gives the same spectrum.
+  const CommandResult differences = run_wiper(
+      "analytic fixed-point --model planar --theta-deg 40 --e 0.7 --amplitude-deg 9 --json "
+      "--jacobian differences");
+  ASSERT_EQ(differences.exit_code, 0) << differences.err;
+  const json by_differences = json::parse(differences.out);
+  EXPECT_EQ(by_differences["parameters"]["jacobian"], "differences");
+  EXPECT_NEAR(by_differences["spectral_radius"].get<double>(), report["spectral_radius"].get<double>(), 1e-8);
 }
 
 // The exact planar model's eigenvalues against the physics plant's Floquet
