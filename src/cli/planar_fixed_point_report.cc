@@ -56,6 +56,17 @@ Json planar_fixed_point_report(const ModelOptions& options) {
   const double along =
       (state.position - model.geometry.puck_radius_m * pose.normal - pose.pivot).dot(pose.direction);
   add_quantity(report, "right impact distance from the pivot, exact", along, "m", "");
+  // A throw onto the exact orbit (initial.throw of a scenario whose sinusoid
+  // has phase_rad 0): the puck halfway through the right-to-left flight.
+  if (const auto impacts = planar_orbit_impacts(map, orbit, x)) {
+    const PlanarState halfway =
+        ballistic(model, state, 0.5 * (impacts->time_s[0] + impacts->time_s[1]));
+    add_quantity(report, "halfway through the right-to-left flight, exact: t", halfway.t_s, "s", "");
+    add_quantity(report, "halfway through the right-to-left flight, exact: x", halfway.position.x(), "m", "");
+    add_quantity(report, "halfway through the right-to-left flight, exact: y", halfway.position.y(), "m", "");
+    add_quantity(report, "halfway through the right-to-left flight, exact: vx", halfway.velocity.x(), "m/s", "");
+    add_quantity(report, "halfway through the right-to-left flight, exact: vy", halfway.velocity.y(), "m/s", "");
+  }
   add_quantity(report, "B~'s spectral radius", orbit_spectrum(wedge_model_of(model), orbit).spectral_radius,
                "", "(6.63)");
   add_spectrum(report, fixed.spectrum);

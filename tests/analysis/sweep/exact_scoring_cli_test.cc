@@ -8,6 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdio>
+#include <map>
+
 #include "analysis/sweep/sweep_files.h"
 #include "cli/run_wiper.h"
 
@@ -61,6 +65,50 @@ TEST(ExactScoringSweep, TheSameCellsAgreeWithTheExactRegionWhereBTildesDisagrees
   const CommandResult refused = run_wiper("sweep merge " + sweep + " --out " + exact + " --analytic-model exact");
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_NE(refused.err.find("analytic-model"), std::string::npos) << refused.err;
+}
+
+// A cell of sweeps/fig_6_8_physics_ideal.yaml (machine geometry, ideal mode)
+// that the exact model calls stable but that is lost from the sweep's start,
+// 1% off B~'s orbit: thrown onto the exact orbit instead (halfway through its
+// right-to-left flight, as `wiper analytic fixed-point --model planar` gives
+// it), the physics holds that orbit.
+TEST(ExactScoringSweep, PhysicsHoldsTheExactOrbitWhereTheSweepsStartIsOutsideItsBasin) {
+  sweep::test::TempDir dir("exact-throw");
+  const CommandResult cell =
+      run_wiper("sweep " WIPER_SOURCE_DIR "/sweeps/fig_6_8_physics_ideal.yaml --cell 34");  // (41, 8.2) deg
+  ASSERT_EQ(cell.exit_code, 0) << cell.err;
+  const std::string scenario = dir.write("cell.yaml", cell.out).string();
+  const std::string omega = "6.711934465875607";  // the cell's derived frequency
+  ASSERT_NE(cell.out.find("omega_radps: " + omega), std::string::npos) << cell.out;
+  const CommandResult fixed = run_wiper(
+      "analytic fixed-point --model planar --n 2 --m 1 --theta-deg 41 --e 0.5 --amplitude-deg 8.2 --omega " +
+      omega + " --puck-radius-m 0.03 --pivot-separation-m 0.1 --json");
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.err;
+  const auto report = nlohmann::json::parse(fixed.out);
+  EXPECT_EQ(report["verdict"], "stable");
+  std::map<std::string, double> halfway;
+  double right_contact_m = NAN;
+  for (const auto& q : report["quantities"]) {
+    const std::string name = q["name"];
+    const std::string prefix = "halfway through the right-to-left flight, exact: ";
+    if (name.rfind(prefix, 0) == 0) halfway[name.substr(prefix.size())] = q["value"];
+    if (name == "right impact distance from the pivot, exact") right_contact_m = q["value"];
+  }
+  ASSERT_EQ(halfway.size(), 5u) << fixed.out;
+  char throw_set[400];
+  std::snprintf(throw_set, sizeof throw_set,
+                "{throw: {position_m: [%.17g, %.17g], velocity_mps: [%.17g, %.17g], time_s: %.17g}}", halfway["x"],
+                halfway["y"], halfway["vx"], halfway["vy"], halfway["t"]);
+  const std::string out = (dir.path() / "run").string();
+  const CommandResult run = run_wiper("run " + scenario + " --set initial=~ --set \"initial=" + throw_set +
+                                      "\" --set stop.impacts=100 --set 'output.write=[summary]' --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "run" / "summary.json"));
+  EXPECT_EQ(summary["outcome"], "stabilised");
+  EXPECT_EQ(summary["true_impacts"], 100);
+  // On the exact orbit: its right impacts where the exact model puts them (B~'s lie 5% farther out).
+  EXPECT_NEAR(summary["steady_state"]["position_mean_m"][0].get<double>(), right_contact_m, 1e-3 * right_contact_m);
+  EXPECT_LT(summary["steady_state"]["flight_after_std_s"][0].get<double>(), 1e-4);
 }
 
 }  // namespace
