@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "analytic/planar_projection.h"
 #include "analytic/planar_saltation.h"
@@ -180,11 +181,16 @@ std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
   };
   const double scale = map.scale();
   Eigen::Vector4d x = start;
-  PlanarReturnMap::Result image = map.apply(x);
-  if (!image.ok) return fail("the puck is lost from the start: " + image.reason);
-  double residual = (image.x - x).norm() / scale;
+  // The current point's return with its impacts: the closed-form Jacobian
+  // comes from the same return as the image, at no further cost.
+  PlanarReturnMap::Trace current = map.trace(x);
+  if (!current.result.ok) return fail("the puck is lost from the start: " + current.result.reason);
+  double residual = (current.result.x - x).norm() / scale;
   for (int iteration = 0;; ++iteration) {
-    const Eigen::Matrix4d jacobian = map.jacobian(x, settings.jacobian, settings.jacobian_step);
+    const PlanarReturnMap::Result& image = current.result;
+    const Eigen::Matrix4d jacobian = settings.jacobian == PlanarJacobian::kSaltation
+                                         ? map.saltation_jacobian(current)
+                                         : map.difference_jacobian(x, settings.jacobian_step);
     if (residual <= settings.residual_tolerance) {
       if (!jacobian.allFinite()) return fail("a perturbed return is lost at the fixed point");
       PlanarFixedPoint fixed;
@@ -211,12 +217,12 @@ std::optional<PlanarFixedPoint> planar_newton(const PlanarReturnMap& map,
     bool accepted = false;
     for (double fraction = 1.0; fraction > 1.0 / 64.0; fraction *= 0.5) {
       const Eigen::Vector4d trial = x + fraction * step;
-      const PlanarReturnMap::Result trial_image = map.apply(trial);
-      if (!trial_image.ok) continue;
-      const double trial_residual = (trial_image.x - trial).norm() / scale;
+      PlanarReturnMap::Trace trial_trace = map.trace(trial);
+      if (!trial_trace.result.ok) continue;
+      const double trial_residual = (trial_trace.result.x - trial).norm() / scale;
       if (trial_residual < residual) {
         x = trial;
-        image = trial_image;
+        current = std::move(trial_trace);
         residual = trial_residual;
         accepted = true;
         break;
