@@ -14,8 +14,10 @@ AnalyticReport planar_fixed_point_report(const ModelParameters& options) {
   const PlanarModel model = options.planar_model();
   const OrbitLabel label = options.label();
   const double amplitude = options.amplitude();
+  PlanarNewtonSettings newton;
+  newton.jacobian = options.jacobian;
   const PlanarFixedPoint fixed =
-      planar_fixed_point(model, label, amplitude, options.omega_radps, options.rho);
+      planar_fixed_point(model, label, amplitude, options.omega_radps, options.rho, newton);
   const SinusoidalOrbit orbit = sinusoidal_orbit(wedge_model_of(model), Actuation::kRotational,
                                                  label, amplitude, options.omega_radps, options.rho);
   const PlanarReturnMap map(model, orbit);
@@ -33,7 +35,8 @@ AnalyticReport planar_fixed_point_report(const ModelParameters& options) {
                        {"amplitude_deg", rad_to_deg(amplitude)},
                        {"pivot_separation_m", model.geometry.pivot_separation_m},
                        {"puck_radius_m", model.geometry.puck_radius_m},
-                       {"arm_length_m", model.geometry.edge_length_m}};
+                       {"arm_length_m", model.geometry.edge_length_m},
+                       {"jacobian", to_string(newton.jacobian)}};
   report.add_quantity("impacts per return", fixed.steps, "", "");
   report.add_quantity("Newton steps", fixed.iterations, "", "");
   report.add_quantity("Newton residual |P(x) - x| / |x|", fixed.residual, "", "");
@@ -55,6 +58,17 @@ AnalyticReport planar_fixed_point_report(const ModelParameters& options) {
   const double along =
       (state.position - model.geometry.puck_radius_m * pose.normal - pose.pivot).dot(pose.direction);
   report.add_quantity("right impact distance from the pivot, exact", along, "m", "");
+  // A throw onto the exact orbit (initial.throw of a scenario whose sinusoid
+  // has phase_rad 0): the puck halfway through the right-to-left flight.
+  if (const auto impacts = planar_orbit_impacts(map, orbit, x)) {
+    const PlanarState halfway = ballistic(model, state, 0.5 * (impacts->time_s[0] + impacts->time_s[1]));
+    const char* prefix = "halfway through the right-to-left flight, exact: ";
+    report.add_quantity(std::string(prefix) + "t", halfway.t_s, "s", "");
+    report.add_quantity(std::string(prefix) + "x", halfway.position.x(), "m", "");
+    report.add_quantity(std::string(prefix) + "y", halfway.position.y(), "m", "");
+    report.add_quantity(std::string(prefix) + "vx", halfway.velocity.x(), "m/s", "");
+    report.add_quantity(std::string(prefix) + "vy", halfway.velocity.y(), "m/s", "");
+  }
   report.add_quantity("B~'s spectral radius",
                       orbit_spectrum(wedge_model_of(model), orbit).spectral_radius, "", "(6.63)");
   report.fixed_point = fixed.x;

@@ -10,6 +10,7 @@
 #include "analytic/ball_model.h"
 #include "analytic/ball_orbits.h"
 #include "analytic/planar_model.h"
+#include "analytic/planar_orbit.h"
 #include "analytic/wedge_model.h"
 #include "analytic/wedge_orbits.h"
 
@@ -42,6 +43,8 @@ struct ModelParameters {
   double pivot_separation_m = 0.0;
   double puck_radius_m = 0.0;
   double arm_length_m = 1.2;
+  // How the exact return map's Jacobian is computed (planar fixed points).
+  PlanarJacobian jacobian = PlanarJacobian::kSaltation;
 
   double gravity() const;
   BallModel ball_model() const;  // validated
