@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 
 #include "controllers/plugin_launch.h"
@@ -23,7 +24,10 @@ namespace {
 std::unique_ptr<Controller> example_plugin(PluginIsolation isolation) {
   PluginLaunch launch;
   launch.isolation = isolation;
-  auto controller = load_plugin(WIPER_EXAMPLE_PLUGIN, {{"amplitude", "0.15"}, {"omega_radps", "3.4"}}, launch);
+  // The bench is not next to the program: it finds the C plugin host here.
+  ::setenv("WIPER_PLUGIN_HOST", WIPER_PLUGIN_HOST_EXECUTABLE, 0);
+  auto controller =
+      load_plugin(WIPER_EXAMPLE_PLUGIN, {{"amplitude", "0.15"}, {"omega_radps", "3.4"}}, launch, PlantKind::kWiper);
   PlantConstants constants;
   constants.kind = PlantKind::kWiper;
   constants.arm_count = 2;

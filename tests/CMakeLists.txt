@@ -11,7 +11,11 @@ function(wiper_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   wiper_configure_target(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  # A test that runs a plugin in its own process finds the C plugin host here
+  # (its executable is not next to the test's: controllers/plugin_host.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL}
+                       ENVIRONMENT WIPER_PLUGIN_HOST=${PROJECT_BINARY_DIR}/wiper-plugin-host)
+  add_dependencies(${name} wiper-plugin-host)
 endfunction()
 
 # A target that runs the wiper program: it knows the program's path and the

@@ -7,3 +7,5 @@ wiper_configure_target(wiper)
 wiper_include_root(wiper PRIVATE)
 # build/wiper: the path the README's commands use.
 set_target_properties(wiper PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The plugin host the program starts, found next to it (controllers/plugin_host.h).
+add_dependencies(wiper wiper-plugin-host)

@@ -6,6 +6,6 @@
 # compiled as a controller cannot include the plant's truth.
 file(GLOB controller_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(wiper_controllers ${controller_sources})
-target_link_libraries(wiper_controllers PUBLIC wiper_core PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(wiper_controllers PUBLIC wiper_core wiper_controller_sdk PRIVATE ${CMAKE_DL_LIBS})
 wiper_configure_target(wiper_controllers)
 wiper_include_root(wiper_controllers PUBLIC)

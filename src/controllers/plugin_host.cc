@@ -1,20 +1,14 @@
 #include "controllers/plugin_host.h"
 
-#include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/socket.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
-#include <thread>
 
+#include "controllers/plugin_host_process.h"
 #include "controllers/plugin_host_protocol.h"
 #include "core/parameter_error.h"
 
@@ -27,206 +21,293 @@ void PluginHostOptions::validate() const {
 
 namespace {
 
+namespace fs = std::filesystem;
+using host::Frame;
+using host::FrameType;
+using host::Received;
 using Clock = std::chrono::steady_clock;
 
-enum class Received { kWhole, kClosed, kTimedOut };
+constexpr double kAnswerGrace_s = 0.5;  // after SIGUSR1, for a FAILED saying where the host was
 
-// One whole record, or the end of the stream, or the deadline.
-Received receive_before(int socket, void* data, std::size_t size, Clock::time_point deadline) {
-  char* bytes = static_cast<char*>(data);
-  while (size > 0) {
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
-    if (left <= 0) return Received::kTimedOut;
-    pollfd wait_for{socket, POLLIN, 0};
-    const int ready = ::poll(&wait_for, 1, static_cast<int>(std::min<long long>(left, 60000)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) return Received::kClosed;
-    if (ready == 0) continue;  // the deadline is checked at the top
-    const ssize_t got = ::recv(socket, bytes, size, MSG_DONTWAIT);
-    if (got < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
-    if (got <= 0) return Received::kClosed;
-    bytes += got;
-    size -= static_cast<std::size_t>(got);
-  }
-  return Received::kWhole;
-}
-
-Clock::time_point after(double seconds) {
+host::Deadline after(double seconds) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
 }
 
-std::string exit_text(int status) {
-  if (WIFSIGNALED(status)) {
-    const int signal = WTERMSIG(status);
-    return "killed by signal " + std::to_string(signal) + " (" + ::strsignal(signal) + ")";
+// What a timed-out host says in its grace, if anything: a FAILED's message.
+std::optional<std::string> last_words(HostProcess& process) {
+  process.signal(SIGUSR1);
+  const auto deadline = after(kAnswerGrace_s);
+  try {
+    Frame frame;
+    while (host::receive_frame(process.socket(), frame, deadline) == Received::kWhole)
+      if (frame.type == FrameType::kFailed) return host::decode_failed(frame.payload);
+  } catch (const host::ProtocolError&) {
   }
-  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
-  return "ended (wait status " + std::to_string(status) + ")";
+  return std::nullopt;
 }
 
-// The child process and its socket; ended (killed if need be) and reaped once.
-class HostProcess {
- public:
-  HostProcess(pid_t pid, int socket) : pid_(pid), socket_(socket) {}
-  HostProcess(const HostProcess&) = delete;
-  HostProcess& operator=(const HostProcess&) = delete;
-  ~HostProcess() { end(1.0); }
-
-  int socket() const { return socket_; }
-  bool running() const { return pid_ > 0; }
-
-  // Waits up to `grace_s` for the child to leave by itself, then kills it.
-  // Returns how it ended.
-  std::string end(double grace_s) {
-    if (pid_ <= 0) return ended_;
-    if (socket_ >= 0) ::close(socket_);
-    socket_ = -1;
-    int status = 0;
-    const auto deadline = after(grace_s);
-    pid_t done = 0;
-    while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 && Clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    if (done == 0) {
-      ::kill(pid_, SIGKILL);
-      while ((done = ::waitpid(pid_, &status, 0)) < 0 && errno == EINTR) {
-      }
-    }
-    ended_ = done == pid_ ? exit_text(status) : "lost (waitpid failed)";
-    pid_ = -1;
-    return ended_;
-  }
-  std::string kill_now() {
-    if (pid_ > 0) ::kill(pid_, SIGKILL);
-    return end(1.0);
-  }
-
- private:
-  pid_t pid_;
-  int socket_;
-  std::string ended_;
+// The names in messages: "plugin /path/lib.so".
+struct Subject {
+  std::string kind, file;
+  std::string text() const { return kind + " " + file; }
+  std::string key() const { return "controller." + kind; }
 };
 
-class IsolatedPluginController final : public Controller {
- public:
-  IsolatedPluginController(std::string library, std::unique_ptr<HostProcess> process, PluginHostOptions options)
-      : library_(std::move(library)), process_(std::move(process)), options_(options) {}
-  ~IsolatedPluginController() override {
-    if (process_->running()) {
-      const host::Request quit;  // kQuit: the child destroys the instance and exits
-      host::send_all(process_->socket(), &quit, sizeof quit);
+Subject subject_of(const PluginHostOptions& options, const std::vector<std::string>& argv) {
+  return {options.kind, options.file.empty() && !argv.empty() ? argv.back() : options.file};
+}
+
+[[noreturn]] void refuse(const Subject& subject, const std::string& reason) {
+  throw ParameterError(subject.key(), subject.file, "a controller that loads in its plugin host", reason);
+}
+
+// The refusal as the host raised it, with the same message.
+[[noreturn]] void rethrow(const host::Refusal& refusal, const Subject& subject) {
+  if (refusal.name.empty()) refuse(subject, refusal.message);
+  const std::string plain = ParameterError(refusal.name, refusal.value, refusal.allowed).what();
+  const std::string& message = refusal.message;
+  std::string reason;
+  if (message.size() > plain.size() + 3 && message.compare(0, plain.size() + 2, plain + " (") == 0)
+    reason = message.substr(plain.size() + 2, message.size() - plain.size() - 3);
+  throw ParameterError(refusal.name, refusal.value, refusal.allowed, reason);
+}
+
+// A host that has sent its description and waits for CREATE.
+struct DescribedHost {
+  std::unique_ptr<HostProcess> process;
+  PluginDescription description;
+};
+
+// The host's answer while it loads (DESCRIBE, then the reply to CREATE):
+// every way it can fail is a refusal.
+Frame answer_while_loading(HostProcess& process, const Subject& subject, double timeout_s, const char* stage) {
+  Frame frame;
+  Received got;
+  try {
+    got = host::receive_frame(process.socket(), frame, after(timeout_s));
+  } catch (const host::ProtocolError& error) {
+    process.kill_now();
+    refuse(subject, std::string("its plugin host broke the protocol while ") + stage + ": " + error.what());
+  }
+  switch (got) {
+    case Received::kWhole: return frame;
+    case Received::kClosed: refuse(subject, "its plugin host died while loading it: " + process.end(1.0));
+    case Received::kTimedOut: {
+      const auto words = last_words(process);
+      process.kill_now();
+      refuse(subject, "it did not finish loading within " + format_number(timeout_s) + " s" +
+                          (words ? " (it said: " + *words + ")" : ""));
     }
   }
-  IsolatedPluginController(const IsolatedPluginController&) = delete;
-  IsolatedPluginController& operator=(const IsolatedPluginController&) = delete;
+  refuse(subject, "its plugin host gave no answer");
+}
+
+DescribedHost start_described(const std::vector<std::string>& argv, const PluginHostOptions& options,
+                              const Subject& subject) {
+  options.validate();
+  DescribedHost started;
+  try {
+    started.process = std::make_unique<HostProcess>(argv);
+  } catch (const std::runtime_error& error) {
+    refuse(subject, error.what());
+  }
+  HostProcess& process = *started.process;
+  const Frame first = answer_while_loading(process, subject, options.load_timeout_s, "loading it");
+  try {
+    if (first.type == FrameType::kRefused) {
+      const host::Refusal refusal = host::decode_refused(first.payload);
+      process.end(1.0);
+      rethrow(refusal, subject);
+    }
+    if (first.type != FrameType::kDescribe)
+      throw host::ProtocolError("its first frame is " + host::to_string(first.type) + ", not describe");
+    started.description = host::decode_describe(first.payload);
+    if (has_parameter_table(started.description))
+      check_parameter_table(started.description.parameters, subject.key(), subject.file);
+  } catch (const host::ProtocolError& error) {
+    process.kill_now();
+    refuse(subject, std::string("its plugin host broke the protocol: ") + error.what());
+  }
+  return started;
+}
+
+class HostedController final : public Controller {
+ public:
+  HostedController(Subject subject, std::unique_ptr<HostProcess> process, PluginHostOptions options)
+      : subject_(std::move(subject)), process_(std::move(process)), options_(std::move(options)) {}
+  ~HostedController() override {
+    if (process_->running()) host::send_frame(process_->socket(), FrameType::kQuit);
+    process_->end(1.0);
+  }
+  HostedController(const HostedController&) = delete;
+  HostedController& operator=(const HostedController&) = delete;
 
   void reset(const PlantConstants& constants, double t0_s) override {
-    host::Request request;
-    request.call = host::Call::kReset;
-    request.constants = constants;
-    request.t0_s = t0_s;
-    exchange(request);
+    expect(exchange(FrameType::kReset, host::encode_reset(constants, t0_s)), FrameType::kOk, "reset");
   }
   void on_impact(const ImpactEvent& event) override {
-    host::Request request;
-    request.call = host::Call::kImpact;
-    request.event = event;
-    exchange(request);
+    expect(exchange(FrameType::kImpact, host::encode_impact(event)), FrameType::kOk, "on_impact");
   }
   ArmCommand on_tick(const ArmMeasurement& arms) override {
-    host::Request request;
-    request.call = host::Call::kTick;
-    request.arms = arms;
-    return exchange(request).command;
+    const Frame reply = exchange(FrameType::kTick, host::encode_tick(arms));
+    expect(reply, FrameType::kCommand, "on_tick");
+    return decode(reply, "on_tick", [](const std::string& payload) { return host::decode_command(payload); });
   }
 
  private:
-  std::string library_;
+  Subject subject_;
   std::unique_ptr<HostProcess> process_;
   PluginHostOptions options_;
-  std::string fault_;  // set once the child is gone: every later call repeats it
+  std::string fault_;  // set once the host is gone: every later call repeats it
 
   [[noreturn]] void fail(const std::string& problem) {
-    fault_ = "plugin " + library_ + " " + problem;
+    fault_ = subject_.text() + " " + problem;
     throw std::runtime_error(fault_);
   }
 
-  host::Reply exchange(const host::Request& request) {
-    if (!fault_.empty()) throw std::runtime_error(fault_);
-    const char* call = host::to_string(request.call);
-    if (!host::send_all(process_->socket(), &request, sizeof request))
-      fail(std::string("died before ") + call + ": its process " + process_->end(1.0));
-    host::Reply reply;
-    switch (receive_before(process_->socket(), &reply, sizeof reply, after(options_.call_timeout_s))) {
-      case Received::kWhole: break;
-      case Received::kClosed: fail(std::string("died in ") + call + ": its process " + process_->end(1.0));
-      case Received::kTimedOut:
-        process_->kill_now();
-        fail(std::string("did not answer ") + call + " within " + format_number(options_.call_timeout_s) +
-             " s: its process was killed");
+  template <typename Decode>
+  auto decode(const Frame& reply, const std::string& call, Decode decode_payload)
+      -> decltype(decode_payload(reply.payload)) {
+    try {
+      return decode_payload(reply.payload);
+    } catch (const host::ProtocolError& error) {
+      process_->kill_now();
+      fail("broke the protocol in " + call + ": " + error.what() + "; its process was killed");
     }
-    if (reply.status != host::Status::kOk)
-      throw std::runtime_error("plugin " + library_ + " failed in " + call + ": " + reply.message);
+  }
+
+  void expect(const Frame& reply, FrameType wanted, const std::string& call) {
+    if (reply.type == wanted) {
+      if (wanted == FrameType::kOk && !reply.payload.empty()) {
+        process_->kill_now();
+        fail("broke the protocol in " + call + ": an ok frame with a payload; its process was killed");
+      }
+      return;
+    }
+    if (reply.type == FrameType::kFailed) {
+      const std::string message = decode(reply, call, [](const std::string& p) { return host::decode_failed(p); });
+      throw std::runtime_error(subject_.text() + " failed in " + call + ": " + message);
+    }
+    process_->kill_now();
+    fail("broke the protocol in " + call + ": it answered " + host::to_string(reply.type) +
+         "; its process was killed");
+  }
+
+  Frame exchange(FrameType type, const std::string& payload) {
+    if (!fault_.empty()) throw std::runtime_error(fault_);
+    const std::string call = host::to_string(type);
+    if (!host::send_frame(process_->socket(), type, payload))
+      fail("died before " + call + ": its process " + process_->end(1.0));
+    Frame reply;
+    Received got;
+    try {
+      got = host::receive_frame(process_->socket(), reply, after(options_.call_timeout_s));
+    } catch (const host::ProtocolError& error) {
+      process_->kill_now();
+      fail("broke the protocol in " + call + ": " + error.what() + "; its process was killed");
+    }
+    switch (got) {
+      case Received::kWhole: break;
+      case Received::kClosed: fail("died in " + call + ": its process " + process_->end(1.0));
+      case Received::kTimedOut: {
+        const auto words = last_words(*process_);
+        process_->kill_now();
+        fail("did not answer " + call + " within " + format_number(options_.call_timeout_s) +
+             " s: its process was killed" + (words ? " (it said: " + *words + ")" : ""));
+      }
+    }
     return reply;
   }
 };
 
-[[noreturn]] void refuse(const std::string& path, const std::string& reason) {
-  throw ParameterError("controller.plugin", path, "a controller plugin that loads in the plugin host", reason);
-}
-
-// The refusal as the loader raised it in the child, with the same message.
-[[noreturn]] void rethrow(const host::LoadReply& loaded, const std::string& path) {
-  const std::string name = loaded.name, value = loaded.value, allowed = loaded.allowed, message = loaded.message;
-  if (name.empty()) refuse(path, message);
-  const std::string plain = ParameterError(name, value, allowed).what();
-  std::string reason;
-  if (message.size() > plain.size() + 3 && message.compare(0, plain.size() + 2, plain + " (") == 0)
-    reason = message.substr(plain.size() + 2, message.size() - plain.size() - 3);
-  throw ParameterError(name, value, allowed, reason);
+bool is_executable(const fs::path& file) {
+  std::error_code error;
+  return fs::is_regular_file(file, error) && ::access(file.c_str(), X_OK) == 0;
 }
 
 }  // namespace
 
-std::unique_ptr<Controller> load_isolated_plugin_controller(
-    const std::string& library_path, const std::map<std::string, std::string>& parameters,
-    const PluginHostOptions& options) {
-  options.validate();
-  int sockets[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0)
-    refuse(library_path, std::string("cannot make the plugin host's socket: ") + std::strerror(errno));
-  // Output buffered now would be written twice, once by each process.
-  std::fflush(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(sockets[0]);
-    ::close(sockets[1]);
-    refuse(library_path, std::string("cannot start the plugin host: ") + std::strerror(errno));
+std::unique_ptr<Controller> launch_plugin_host(std::vector<std::string> argv,
+                                               const std::map<std::string, std::string>& parameters,
+                                               const PluginHostOptions& options, PlantKind plant) {
+  const Subject subject = subject_of(options, argv);
+  DescribedHost started = start_described(argv, options, subject);
+  HostProcess& process = *started.process;
+  // Refusals here are the parent's own, with a built-in's messages; the host
+  // is told to go before they are raised.
+  try {
+    require_plugin_plant(started.description, plant);
+    const auto complete = complete_plugin_parameters(started.description, parameters);
+    if (!host::send_frame(process.socket(), FrameType::kCreate, host::encode_create(complete)))
+      refuse(subject, "its plugin host died while loading it: " + process.end(1.0));
+  } catch (const ParameterError&) {
+    host::send_frame(process.socket(), FrameType::kQuit);
+    process.end(1.0);
+    throw;
   }
-  if (pid == 0) {
-    // Die with the parent: a plugin blocked in a call would otherwise outlive
-    // a program killed before it could kill the child (the socket's end wakes
-    // only a child that is waiting for a request).
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(0);  // the parent died before prctl
-    ::close(sockets[0]);
-    host::serve(sockets[1], library_path, parameters);
+  const Frame created = answer_while_loading(process, subject, options.load_timeout_s, "creating it");
+  try {
+    switch (created.type) {
+      case FrameType::kOk:
+        if (!created.payload.empty()) throw host::ProtocolError("an ok frame has a payload");
+        return std::make_unique<HostedController>(subject, std::move(started.process), options);
+      case FrameType::kRefused: {
+        const host::Refusal refusal = host::decode_refused(created.payload);
+        process.end(1.0);
+        rethrow(refusal, subject);
+      }
+      case FrameType::kFailed: {
+        const std::string message = host::decode_failed(created.payload);
+        process.end(1.0);
+        throw ParameterError(subject.key(), subject.file, "a controller that can be created", message);
+      }
+      default: throw host::ProtocolError("it answered create with " + host::to_string(created.type));
+    }
+  } catch (const host::ProtocolError& error) {
+    process.kill_now();
+    refuse(subject, std::string("its plugin host broke the protocol: ") + error.what());
   }
-  ::close(sockets[1]);
-  auto process = std::make_unique<HostProcess>(pid, sockets[0]);
-  host::LoadReply loaded;
-  switch (receive_before(process->socket(), &loaded, sizeof loaded, after(options.load_timeout_s))) {
-    case Received::kWhole: break;
-    case Received::kClosed: refuse(library_path, "its plugin host died while loading it: " + process->end(1.0));
-    case Received::kTimedOut:
-      process->kill_now();
-      refuse(library_path, "it did not finish loading within " + format_number(options.load_timeout_s) + " s");
+}
+
+PluginDescription describe_plugin_host(std::vector<std::string> argv, const PluginHostOptions& options) {
+  DescribedHost started = start_described(argv, options, subject_of(options, argv));
+  host::send_frame(started.process->socket(), FrameType::kQuit);
+  started.process->end(1.0);
+  return started.description;
+}
+
+std::string find_plugin_host_executable() {
+  constexpr const char* kName = "wiper-plugin-host";
+  if (const char* given = std::getenv("WIPER_PLUGIN_HOST"); given && *given) {
+    if (is_executable(given)) return given;
+    throw ParameterError("WIPER_PLUGIN_HOST", given, "the path of the " + std::string(kName) + " executable",
+                         "not an executable file");
   }
-  if (loaded.status != host::Status::kOk) {
-    process->end(1.0);
-    rethrow(loaded, library_path);
+  std::error_code error;
+  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  std::vector<fs::path> candidates;
+  if (!error) {
+    candidates.push_back(self.parent_path() / kName);
+    candidates.push_back((self.parent_path() / ".." / "libexec" / "wiper" / kName).lexically_normal());
   }
-  return std::make_unique<IsolatedPluginController>(library_path, std::move(process), options);
+  std::string looked;
+  for (const fs::path& candidate : candidates) {
+    if (is_executable(candidate)) return candidate.string();
+    looked += (looked.empty() ? "" : ", ") + candidate.string();
+  }
+  throw ParameterError("controller.plugin", kName, "the plugin host, next to the program or in ../libexec/wiper/",
+                       "not found (looked for " + (looked.empty() ? std::string("/proc/self/exe") : looked) +
+                           "; set WIPER_PLUGIN_HOST to its path)");
+}
+
+std::vector<std::string> c_plugin_host_argv(const std::string& library_path) {
+  return {find_plugin_host_executable(), "--socket", std::to_string(kPluginHostSocketFd), "--library", library_path};
+}
+
+std::unique_ptr<Controller> load_isolated_plugin_controller(const std::string& library_path,
+                                                            const std::map<std::string, std::string>& parameters,
+                                                            const PluginHostOptions& options, PlantKind plant) {
+  return launch_plugin_host(c_plugin_host_argv(library_path), parameters, options, plant);
 }
 
 }  // namespace wiper::controllers

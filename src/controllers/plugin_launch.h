@@ -1,12 +1,14 @@
 #pragma once
-// How an external controller is run, and the one function that runs it so.
+// How an external controller is run, and the functions that run it so.
 //
-//   kProcess    in the plugin host (plugin_host.h): a child process per
-//               plugin, so that a plugin that crashes or blocks ends the run
-//               as a controller fault instead of ending or hanging the
-//               program. Costs a round trip between processes per call.
+//   kProcess    in the plugin host (plugin_host.h): a separate executable per
+//               plugin, started by exec, so that a plugin that crashes or
+//               blocks ends the run as a controller fault instead of ending
+//               or hanging the program, and sees only what the protocol
+//               sends it. Costs a round trip between processes per call.
 //   kInProcess  loaded into this process (plugin_controller.h): no round
-//               trip, but the program shares the plugin's fate.
+//               trip, but the program shares the plugin's fate, and the
+//               plugin can read the program's memory.
 //
 // kProcess is the default: a plugin is code the program did not write.
 
@@ -15,6 +17,7 @@
 #include <string>
 
 #include "controllers/controller.h"
+#include "controllers/plugin_description.h"
 #include "controllers/plugin_host.h"
 
 namespace wiper::controllers {
@@ -28,9 +31,13 @@ struct PluginLaunch {
 };
 
 // Refusals at load are ParameterErrors either way (plugin_controller.h,
-// plugin_host.h); faults during a run are exceptions from the calls.
+// plugin_host.h), with the same messages; faults during a run are exceptions
+// from the calls.
 std::unique_ptr<Controller> load_plugin(const std::string& library_path,
                                         const std::map<std::string, std::string>& parameters,
-                                        const PluginLaunch& launch);
+                                        const PluginLaunch& launch, PlantKind plant);
+
+// What the library says about itself, read where `launch` would run it.
+PluginDescription describe_plugin(const std::string& library_path, const PluginLaunch& launch);
 
 }  // namespace wiper::controllers

@@ -27,7 +27,7 @@ std::vector<std::string> ControllerRegistry::names() const {
 
 std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spec,
                                                        PlantKind plant) const {
-  if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
+  if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch, plant);
   const ControllerInfo* info = find(spec.name);
   if (!info) {
     const auto suggestion = nearest_name(spec.name, names());

@@ -2,7 +2,7 @@
 // Controllers by name. Built-ins are registered by an explicit call
 // (register_builtin_controllers), never by static initialisers, which a linker
 // silently drops from static libraries. External controllers come from shared
-// libraries through the C ABI of plugin_abi.h (see plugin_controller.h).
+// libraries through the C ABI of wiper/controller_abi.h (plugin_launch.h).
 
 #include <functional>
 #include <map>
@@ -19,7 +19,7 @@ namespace wiper::controllers {
 
 struct ControllerSpec {
   std::string name;                               // a registered name...
-  std::string plugin_path;                        // ...or an external plugin (plugin_abi.h)
+  std::string plugin_path;                        // ...or an external plugin (wiper/controller_abi.h)
   PluginLaunch plugin_launch;                     // how the plugin is run (plugin_launch.h)
   std::map<std::string, std::string> parameters;  // name -> text, validated on creation
   ReferenceSchedule reference;                    // for tracking controllers
@@ -42,8 +42,8 @@ class ControllerRegistry {
   std::vector<std::string> names() const;
   // Validates the spec for `plant` (unknown name, wrong plant, bad parameter or
   // reference: ParameterError) and creates the controller; with a plugin_path,
-  // loads the external controller instead, as spec.plugin_launch says (the
-  // plugin validates its parameters).
+  // loads the external controller instead, as spec.plugin_launch says (its
+  // parameters validated against its own table, plugin_description.h).
   std::unique_ptr<Controller> create(const ControllerSpec& spec, PlantKind plant) const;
 
  private:

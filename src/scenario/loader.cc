@@ -108,7 +108,7 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
   // plugin that crashes or blocks while it is created is a refusal here.
   try {
     const controllers::ControllerSpec spec = controller_spec(scenario);
-    controllers::load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
+    controllers::load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch, scenario.plant.kind);
   } catch (const ParameterError& error) {
     const Node* node = find_path(tree, {"controller", "plugin"});
     throw ScenarioError(node ? node->where : tree.where, "controller.plugin", error.what(),

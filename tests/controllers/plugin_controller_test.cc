@@ -37,7 +37,7 @@ TEST(PluginController, TheExamplePluginLoadsAndDrivesTheArms) {
 void expect_refusal(const std::string& path, const std::map<std::string, std::string>& parameters,
                     const std::string& fragment) {
   try {
-    load_plugin_controller(path, parameters);
+    load_plugin_controller(path, parameters, PlantKind::kWiper);
     FAIL() << "accepted " << path;
   } catch (const ParameterError& error) {
     EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
@@ -46,7 +46,7 @@ void expect_refusal(const std::string& path, const std::map<std::string, std::st
 }
 
 TEST(PluginController, RefusesWhatCannotBeUsed) {
-  expect_refusal(WIPER_WRONG_VERSION_PLUGIN, {}, "built for ABI version 2");
+  expect_refusal(WIPER_WRONG_VERSION_PLUGIN, {}, "built for ABI version 3");
   expect_refusal(WIPER_NO_ENTRY_PLUGIN, {}, "does not export wiper_controller_plugin_entry");
   expect_refusal("/nonexistent/libcontroller.so", {}, "cannot load it");
   expect_refusal(WIPER_EXAMPLE_PLUGIN, {{"amplitude", "5"}}, "invalid amplitude = 5");

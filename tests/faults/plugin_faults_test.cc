@@ -37,14 +37,15 @@ scenario::Scenario faulty_plugin_scenario(const std::string& fault, const std::s
 }
 
 std::unique_ptr<controllers::Controller> in_process(const scenario::Scenario& s) {
-  return controllers::load_plugin_controller(s.controller.plugin_path, s.controller.parameters);
+  return controllers::load_plugin_controller(s.controller.plugin_path, s.controller.parameters, s.plant.kind);
 }
 
 std::unique_ptr<controllers::Controller> isolated(const scenario::Scenario& s, double timeout_s = 0.3) {
   controllers::PluginHostOptions options;
   options.call_timeout_s = timeout_s;
   options.load_timeout_s = 1.0;
-  return controllers::load_isolated_plugin_controller(s.controller.plugin_path, s.controller.parameters, options);
+  return controllers::load_isolated_plugin_controller(s.controller.plugin_path, s.controller.parameters, options,
+                                                          s.plant.kind);
 }
 
 bool no_child_left() { return ::waitpid(-1, nullptr, WNOHANG) == -1 && errno == ECHILD; }

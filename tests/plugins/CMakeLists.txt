@@ -4,6 +4,6 @@
 # crashes on demand (tests/faults/, tests/cli/run_plugin_test.cc).
 foreach(plugin example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
   add_library(${plugin} MODULE ${plugin}.cc)
-  target_include_directories(${plugin} PRIVATE $<TARGET_PROPERTY:wiper_controllers,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(${plugin} PRIVATE wiper_controller_sdk)
   wiper_configure_target(${plugin})
 endforeach()

@@ -1,5 +1,5 @@
 // An example external controller: the open-loop sinusoid s(t) = A sin(omega t)
-// on every arm, built as a shared library against the C ABI of plugin_abi.h.
+// on every arm, built as a shared library against the C ABI of wiper/controller_abi.h.
 // It counts the impacts it is told of, to show that events arrive.
 //
 //   parameters  amplitude (default 0.01, in (0, 1]), omega_radps (default 30, in (0, 1000])
@@ -10,7 +10,7 @@
 #include <cstring>
 #include <new>
 
-#include "controllers/plugin_abi.h"
+#include "wiper/controller_abi.h"
 
 namespace {
 
@@ -64,7 +64,7 @@ int on_tick(void* instance, const wiper_arm_measurement* arms, wiper_arm_command
   return 0;
 }
 
-const wiper_controller_plugin kTable = {WIPER_CONTROLLER_ABI_VERSION, "example-sinusoid", create,
+const wiper_controller_plugin kTable = {WIPER_CONTROLLER_ABI_VERSION_1, "example-sinusoid", create,
                                         destroy, reset, on_impact, on_tick};
 
 }  // namespace

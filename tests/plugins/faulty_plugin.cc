@@ -21,7 +21,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "controllers/plugin_abi.h"
+#include "wiper/controller_abi.h"
 
 namespace {
 
@@ -115,7 +115,7 @@ int on_tick(void* instance, const wiper_arm_measurement*, wiper_arm_command* com
   return 0;
 }
 
-const wiper_controller_plugin kTable = {WIPER_CONTROLLER_ABI_VERSION, "faulty", create, destroy, reset, on_impact,
+const wiper_controller_plugin kTable = {WIPER_CONTROLLER_ABI_VERSION_1, "faulty", create, destroy, reset, on_impact,
                                         on_tick};
 
 }  // namespace

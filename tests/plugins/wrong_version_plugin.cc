@@ -1,5 +1,5 @@
 // A plugin built for another ABI version: wiper must refuse it before calling it.
-#include "controllers/plugin_abi.h"
+#include "wiper/controller_abi.h"
 
 namespace {
 const wiper_controller_plugin kTable = {WIPER_CONTROLLER_ABI_VERSION + 1, "future", nullptr,
