@@ -1,17 +1,51 @@
 #include "cli/control_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/analysis_report.h"
 #include "cli/control_figures.h"
 #include "cli/exit_codes.h"
+#include "controllers/plugin_launch.h"
+#include "controllers/plugin_search.h"
 #include "controllers/registry.h"
 #include "report/text_table.h"
 
 namespace wiper::cli {
 
 namespace {
+
+Json parameter_list(const std::vector<controllers::ParameterSpec>& specs) {
+  Json parameters = Json::array();
+  for (const controllers::ParameterSpec& p : specs)
+    parameters.push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_value},
+                          {"min", p.min}, {"max", p.max}, {"symbols", p.symbols},
+                          {"description", p.description}});
+  return parameters;
+}
+
+// One plugin, described by its own plugin host (controllers/plugin_host.h):
+// listing a plugin runs none of its code in this program.
+Json plugin_list(const std::string& given) {
+  const std::string path = controllers::is_plugin_name(given) ? controllers::find_plugin_by_name(given)
+                                                               : std::filesystem::absolute(given).string();
+  const controllers::PluginDescription description = controllers::describe_plugin(path, {});
+  Json plants = Json::array();
+  for (PlantKind kind : description.plants) plants.push_back(to_string(kind));
+  if (description.plants.empty())
+    for (PlantKind kind : {PlantKind::kBall, PlantKind::kSquareWedge, PlantKind::kWiper}) plants.push_back(to_string(kind));
+  const std::string summary = "plugin " + path + ", ABI " + std::to_string(description.abi_version) +
+                              (controllers::has_parameter_table(description)
+                                   ? ""
+                                   : " (it checks its own parameters: none declared)");
+  return Json::array({{{"name", description.name},
+                       {"summary", summary},
+                       {"library", path},
+                       {"abi_version", description.abi_version},
+                       {"plants", plants},
+                       {"parameters", parameter_list(description.parameters)}}});
+}
 
 Json controller_list() {
   controllers::ControllerRegistry registry;
@@ -21,13 +55,8 @@ Json controller_list() {
     const controllers::ControllerInfo& info = *registry.find(name);
     Json plants = Json::array();
     for (PlantKind kind : info.plants) plants.push_back(to_string(kind));
-    Json parameters = Json::array();
-    for (const controllers::ParameterSpec& p : info.parameters)
-      parameters.push_back({{"name", p.name}, {"unit", p.unit}, {"default", p.default_value},
-                            {"min", p.min}, {"max", p.max}, {"symbols", p.symbols},
-                            {"description", p.description}});
     list.push_back({{"name", name}, {"summary", info.summary}, {"plants", plants},
-                    {"parameters", parameters}});
+                    {"parameters", parameter_list(info.parameters)}});
   }
   return list;
 }
@@ -59,11 +88,14 @@ void register_control_command(CLI::App& parent, std::function<int()>& action) {
       "control", "Controllers that see only impact times, on the analytic plants");
   control->require_subcommand(1);
   auto json = std::make_shared<bool>(false);
+  auto plugin = std::make_shared<std::string>();
   CLI::App* list = control->add_subcommand("list", "The built-in controllers and their parameters");
   list->add_flag("--json", *json, "print machine-readable JSON instead of tables");
-  list->callback([&action, json] {
-    action = [json] {
-      const Json controllers = controller_list();
+  list->add_option("--plugin", *plugin,
+                   "list this plugin instead (a shared library's path, or a name found in WIPER_PLUGIN_PATH)");
+  list->callback([&action, json, plugin] {
+    action = [json, plugin] {
+      const Json controllers = plugin->empty() ? controller_list() : plugin_list(*plugin);
       std::cout << (*json ? controllers.dump(2) + "\n" : list_text(controllers));
       return kExitOk;
     };

@@ -68,6 +68,40 @@ void check_creation(const Node& tree, const Scenario& scenario,
   }
 }
 
+// Loading is the only way to know that a plugin works, what it applies to and
+// which parameters it takes. It is loaded where the run will load it: in its
+// own process, a plugin that crashes or blocks while it loads is a refusal
+// here. Its description is checked as a built-in's registration is (plant,
+// parameters at their lines), then it is created once, as the run will.
+void check_plugin(const Node& tree, const Scenario& scenario) {
+  const controllers::ControllerSpec spec = controller_spec(scenario);
+  const Node* plugin = find_path(tree, {"controller", "plugin"});
+  const SourceLocation& where = plugin ? plugin->where : tree.where;
+  controllers::PluginDescription description;
+  try {
+    description = controllers::describe_plugin(spec.plugin_path, spec.plugin_launch);
+  } catch (const ParameterError& error) {
+    throw ScenarioError(where, "controller.plugin", error.what(), "a plugin that loads");
+  }
+  const auto parameters = check_plugin_description(tree, scenario.plant, description, spec.plugin_path);
+  try {
+    controllers::load_plugin(spec.plugin_path, parameters, spec.plugin_launch, scenario.plant.kind);
+  } catch (const ParameterError& error) {
+    std::string key = "controller.plugin";
+    const Node* node = plugin;
+    const std::string prefix = description.name + ".";
+    if (!description.name.empty() && error.name().rfind(prefix, 0) == 0) {
+      const std::string parameter = error.name().substr(prefix.size());
+      if (const Node* found = find_path(tree, {"controller", "parameters", parameter.c_str()})) {
+        node = found;
+        key = "controller.parameters." + parameter;
+      }
+    }
+    throw ScenarioError(node ? node->where : tree.where, key, error.what(),
+                        "a plugin that loads and accepts its parameters");
+  }
+}
+
 }  // namespace
 
 Scenario scenario_from_tree(const Node& tree, const std::string& default_name) {
@@ -103,17 +137,7 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
                         "a backend that runs now: " + runnable_backends_text());
   }
   if (scenario.controller.plugin_path.empty()) return;
-  // Loading is the only way to know that a plugin works and takes its
-  // parameters. It is loaded where the run will load it: in its own process, a
-  // plugin that crashes or blocks while it is created is a refusal here.
-  try {
-    const controllers::ControllerSpec spec = controller_spec(scenario);
-    controllers::load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch, scenario.plant.kind);
-  } catch (const ParameterError& error) {
-    const Node* node = find_path(tree, {"controller", "plugin"});
-    throw ScenarioError(node ? node->where : tree.where, "controller.plugin", error.what(),
-                        "a plugin that loads and accepts its parameters");
-  }
+  check_plugin(tree, scenario);
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const LoadOptions& options) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "controllers/plugin_search.h"
 #include "core/units.h"
 #include "scenario/sections.h"
 
@@ -60,20 +61,22 @@ void check_parameter(const ParameterSpec& spec, const Node& value, const std::st
     throw ScenarioError(value.where, path, text + " is out of range", expected);
 }
 
-// The given parameters, checked one by one (so that an error points at its
-// line), then completed with the declared defaults.
-std::map<std::string, std::string> read_builtin_parameters(const MapReader& controller,
-                                                           const ControllerInfo& info) {
+// The given parameters, checked one by one against the declared `specs` (so
+// that an error points at its line), then completed with the declared
+// defaults. `listing` tells where the declarations are listed.
+std::map<std::string, std::string> read_declared_parameters(const MapReader& controller, const std::string& name,
+                                                            const std::vector<ParameterSpec>& specs,
+                                                            const std::string& listing) {
   std::vector<std::string> names;
-  for (const ParameterSpec& spec : info.parameters) names.push_back(spec.name);
+  for (const ParameterSpec& spec : specs) names.push_back(spec.name);
   const MapReader given(controller.get("parameters"), controller.key_path("parameters"), names,
-                        controller.where(), "parameters of " + info.name + " (wiper control list)");
+                        controller.where(), "parameters of " + name + " (" + listing + ")");
   std::map<std::string, std::string> parameters;
   const Node* map = controller.get("parameters");
   if (map && map->kind == Node::Kind::kMap) {
     for (const MapEntry& entry : map->entries) {
       if (entry.value.is_null()) continue;
-      const auto spec = std::find_if(info.parameters.begin(), info.parameters.end(),
+      const auto spec = std::find_if(specs.begin(), specs.end(),
                                      [&](const ParameterSpec& s) { return s.name == entry.key; });
       check_parameter(*spec, entry.value, given.key_path(entry.key));
       parameters[entry.key] = entry.value.scalar;
@@ -81,11 +84,11 @@ std::map<std::string, std::string> read_builtin_parameters(const MapReader& cont
   }
   // A parameter without a default (NaN: "not given", e.g. sinusoidal's
   // orbit phases) stays out of the resolved scenario unless it was given.
-  for (const ParameterSpec& spec : info.parameters)
+  for (const ParameterSpec& spec : specs)
     if (!parameters.count(spec.name) && !std::isnan(spec.default_value))
       parameters[spec.name] = format_number(spec.default_value);
   try {  // the registry's own check, which the runner will repeat
-    controllers::validate_parameters(info.name, info.parameters, parameters);
+    controllers::validate_parameters(name, specs, parameters);
   } catch (const ParameterError& error) {
     throw ScenarioError(given.where(), given.path(), error.what(), "valid controller parameters");
   }
@@ -110,14 +113,23 @@ std::map<std::string, std::string> read_plugin_parameters(const MapReader& contr
   return parameters;
 }
 
-// Relative to the file that names it (a --set: the working directory), made
-// absolute so that the resolved scenario finds it from anywhere.
+// A name (plugin_search.h) is looked for in WIPER_PLUGIN_PATH; a path is
+// relative to the file that names it (a --set: the working directory). Either
+// is made absolute so that the resolved scenario finds it from anywhere.
 std::string read_plugin_path(const MapReader& controller) {
   const Node& plugin = *controller.get("plugin");
   const std::string path = controller.key_path("plugin");
   if (plugin.kind != Node::Kind::kScalar || plugin.scalar.empty())
     throw ScenarioError(plugin.where, path, std::string("got ") + describe(plugin.kind),
-                        "the path of a controller plugin (a shared library)");
+                        "the path of a controller plugin (a shared library), or its name");
+  if (controllers::is_plugin_name(plugin.scalar)) {
+    try {
+      return controllers::find_plugin_by_name(plugin.scalar);
+    } catch (const ParameterError& error) {
+      throw ScenarioError(plugin.where, path, error.what(),
+                          "a plugin's name found in WIPER_PLUGIN_PATH (NAME.so or libNAME.so), or its path");
+    }
+  }
   fs::path file(plugin.scalar);
   if (file.is_relative() && plugin.where.line > 0)
     file = fs::path(plugin.where.file).parent_path() / file;
@@ -171,16 +183,39 @@ void read_estimates(const MapReader& controller, const PlantSpec& plant, Control
     setup.theta_estimate_rad = deg_to_rad(*theta);
 }
 
+const std::vector<std::string>& controller_keys() {
+  static const std::vector<std::string> keys = {"name",       "plugin",       "isolation",
+                                                "call_timeout_s", "parameters", "tick_s",
+                                                "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg"};
+  return keys;
+}
+
 }  // namespace
+
+std::map<std::string, std::string> check_plugin_description(const Node& tree, const PlantSpec& plant,
+                                                            const controllers::PluginDescription& description,
+                                                            const std::string& library_path) {
+  const MapEntry* section = tree.kind == Node::Kind::kMap ? tree.entry("controller") : nullptr;
+  const MapReader controller(section ? &section->value : nullptr, "controller", controller_keys(), tree.where);
+  const std::string listing = "wiper control list --plugin " + library_path;
+  const auto& plants = description.plants;
+  if (!plants.empty() && std::find(plants.begin(), plants.end(), plant.kind) == plants.end()) {
+    std::string allowed;
+    for (PlantKind kind : plants) allowed += (allowed.empty() ? "" : ", ") + std::string(to_string(kind));
+    controller.fail("plugin", description.name + " does not apply to the " + to_string(plant.kind) + " plant",
+                    "a controller for the " + std::string(to_string(plant.kind)) + " plant (it applies to: " +
+                        allowed + "; " + listing + ")");
+  }
+  if (!controllers::has_parameter_table(description)) return read_plugin_parameters(controller);
+  return read_declared_parameters(controller, description.name, description.parameters, listing);
+}
 
 ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
                                 const controllers::ControllerRegistry& registry,
                                 const ControllerInfo*& info) {
   const MapReader controller(&root.require("controller", "a map with a name (or a plugin) and parameters"),
                              "controller",
-                             {"name", "plugin", "isolation", "call_timeout_s", "parameters", "tick_s",
-                              "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg"},
-                             root.where());
+                             controller_keys(), root.where());
   ControllerSetup setup;
   info = nullptr;
   if (controller.get("name") && controller.get("plugin"))
@@ -188,7 +223,7 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
   if (controller.get("name")) {
     info = &read_builtin(controller, plant, registry);
     setup.name = info->name;
-    setup.parameters = read_builtin_parameters(controller, *info);
+    setup.parameters = read_declared_parameters(controller, info->name, info->parameters, "wiper control list");
   } else if (controller.get("plugin")) {
     setup.plugin_path = read_plugin_path(controller);
     setup.parameters = read_plugin_parameters(controller);

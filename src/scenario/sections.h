@@ -5,6 +5,7 @@
 // earlier ones (the plant decides which keys apply, the controller whether a
 // reference is needed).
 
+#include "controllers/plugin_description.h"
 #include "controllers/registry.h"
 #include "scenario/reader.h"
 #include "scenario/scenario.h"
@@ -20,6 +21,14 @@ SensorSpec read_sensor(const MapReader& root, const PlantSpec& plant, std::uint6
 ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
                                 const controllers::ControllerRegistry& registry,
                                 const controllers::ControllerInfo*& info);  // read_controller.cc
+// A plugin, once loaded (scenario/loader.cc, check_runnable): refuses, at the
+// offending key of `tree`, a plugin that does not apply to the plant, and
+// checks the given parameters against the plugin's table exactly as a
+// built-in's (at their lines); returns them completed with its defaults (an
+// ABI-1 plugin: as given).
+std::map<std::string, std::string> check_plugin_description(const Node& tree, const PlantSpec& plant,
+                                                            const controllers::PluginDescription& description,
+                                                            const std::string& library_path);
 controllers::ReferenceSchedule read_reference(const MapReader& root, const PlantSpec& plant,
                                               const controllers::ControllerInfo* info);  // read_reference.cc
 

@@ -1,0 +1,74 @@
+// The sealed barrier: a plugin run in its plugin host (isolation: process)
+// cannot find what the scenario knows, because the host is a separate
+// executable whose process holds only what the protocol sends it. The probe
+// plugin (tests/plugins/barrier_probe_plugin.cc) searches its environment,
+// its command line and every readable mapping of its memory for a marker in
+// the scenario's description and for the digits of the true restitution,
+// written as 0.7000000000000000000001234567 (a double reads it as 0.7: the
+// digits survive only as the scenario's text). Run in process, the same probe
+// finds both in the program's memory: the search works, so its "none" means
+// none.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "run_wiper.h"
+
+namespace wiper::test {
+namespace {
+
+struct Found {
+  long description = -1, restitution = -1, mappings = 0;
+};
+
+// The probe's report in the program's stderr (the host's stderr is the program's).
+Found probe_report(const std::string& err) {
+  static const std::regex line("barrier-probe: description ([0-9]+) restitution ([0-9]+) \\(([0-9]+) mappings");
+  std::smatch match;
+  Found found;
+  if (std::regex_search(err, match, line)) {
+    found.description = std::stol(match[1]);
+    found.restitution = std::stol(match[2]);
+    found.mappings = std::stol(match[3]);
+  }
+  return found;
+}
+
+Found run_probe(const std::string& isolation) {
+  const auto dir = fresh_directory("sealed-barrier-" + isolation);
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "scenario.yaml";
+  std::ofstream(file) << "name: sealed-barrier\n"
+                      << "description: \"a probe looks for SEALED-BARRIER-MARKER-description-q7v\"\n"
+                      << "plant: {kind: wiper, backend: exact-planar, theta_deg: 40,\n"
+                      << "        restitution: 0.7000000000000000000001234567}\n"
+                      << "controller:\n  plugin: " << WIPER_BARRIER_PROBE_PLUGIN << "\n"
+                      << "  isolation: " << isolation << "\n"
+                      << "initial: {throw: {position_m: [0.05, 0.45]}}\n"
+                      << "stop: {duration_s: 0.05}\n"
+                      << "output: {write: [summary]}\n";
+  const CommandResult result = run_wiper("run " + file.string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  std::filesystem::remove_all(dir);
+  const Found found = probe_report(result.err);
+  EXPECT_GE(found.description, 0) << "no report from the probe: " << result.err;
+  return found;
+}
+
+TEST(SealedBarrier, APluginInItsHostFindsNothingOfTheScenario) {
+  const Found found = run_probe("process");
+  EXPECT_EQ(found.description, 0);
+  EXPECT_EQ(found.restitution, 0);
+  EXPECT_GT(found.mappings, 5);  // it did search: the host's own code, stack, heap
+}
+
+TEST(SealedBarrier, TheSameProbeInProcessFindsBoth) {
+  const Found found = run_probe("in-process");
+  EXPECT_GT(found.description, 0);
+  EXPECT_GT(found.restitution, 0);
+}
+
+}  // namespace
+}  // namespace wiper::test
