@@ -67,6 +67,13 @@ function(wiper_add_test_folder)
 endfunction()
 
 add_subdirectory(plugins)
+set(wiper_malformed_plugins "")
+set(wiper_malformed_plugin_definitions "")
+foreach(malformation RANGE 1 8)
+  list(APPEND wiper_malformed_plugins malformed_plugin_${malformation})
+  list(APPEND wiper_malformed_plugin_definitions
+       WIPER_MALFORMED_PLUGIN_${malformation}="$<TARGET_FILE:malformed_plugin_${malformation}>")
+endforeach()
 add_subdirectory(barrier)
 
 wiper_add_test_folder(FOLDER analytic PREFIX analytic LABEL unit LIBS wiper_analytic)
@@ -75,7 +82,9 @@ wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wipe
               WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
               WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
               WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>"
-  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
+              WIPER_ADAPTER_PLUGIN="$<TARGET_FILE:adapter_plugin>"
+              ${wiper_malformed_plugin_definitions}
+  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin adapter_plugin ${wiper_malformed_plugins})
 wiper_add_test_folder(FOLDER sensors PREFIX sensors LABEL unit LIBS wiper_sensors)
 # Closed loops: controllers on the analytic plants, through the sensors.
 wiper_add_test_folder(FOLDER closed_loop PREFIX closed_loop LABEL unit

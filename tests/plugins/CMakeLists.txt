@@ -16,3 +16,6 @@ foreach(malformation RANGE 1 8)
   target_compile_definitions(malformed_plugin_${malformation} PRIVATE WIPER_MALFORMATION=${malformation})
   wiper_configure_target(malformed_plugin_${malformation})
 endforeach()
+# The examples/ plugins, built against the SDK target of this build as a user
+# builds them against the installed one (tests/cli/examples_test.cc runs them).
+add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
