@@ -1,5 +1,6 @@
 // The cost of one on_tick of an external controller in this process and in
-// the plugin host, where every call is a round trip to a child process: the
+// the C plugin host (wiper-plugin-host, an exec'd process), where every call
+// is a round trip of protocol frames over a socket: the
 // figure behind controller.isolation's default (docs/performance.md). The
 // plugin is tests/plugins/example_plugin.cc, whose own work (a sine and a
 // cosine per arm) is small, so the difference is the isolation's price.
@@ -8,7 +9,9 @@
 //   BM_ProcessOverInProcess               both interleaved in the same
 //                                         iterations, so that a change of the
 //                                         machine's load moves both: its
-//                                         counter `ratio` is process / in-process
+//                                         counters: in_process_us and
+//                                         c_plugin_host_us per on_tick, and
+//                                         `ratio` = c_plugin_host / in-process
 
 #include <benchmark/benchmark.h>
 
@@ -71,7 +74,7 @@ void BM_ProcessOverInProcess(benchmark::State& state) {
   }
   const double ticks = static_cast<double>(state.iterations()) * kTicks;
   state.counters["in_process_us"] = 1e6 * here_s / ticks;
-  state.counters["process_us"] = 1e6 * there_s / ticks;
+  state.counters["c_plugin_host_us"] = 1e6 * there_s / ticks;
   state.counters["ratio"] = there_s / here_s;
 }
 BENCHMARK(BM_ProcessOverInProcess);

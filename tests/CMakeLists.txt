@@ -83,8 +83,10 @@ wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wipe
               WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
               WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>"
               WIPER_ADAPTER_PLUGIN="$<TARGET_FILE:adapter_plugin>"
+              WIPER_FAKE_PLUGIN_HOST="$<TARGET_FILE:fake_plugin_host>"
               ${wiper_malformed_plugin_definitions}
-  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin adapter_plugin ${wiper_malformed_plugins})
+  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin adapter_plugin fake_plugin_host
+          ${wiper_malformed_plugins})
 wiper_add_test_folder(FOLDER sensors PREFIX sensors LABEL unit LIBS wiper_sensors)
 # Closed loops: controllers on the analytic plants, through the sensors.
 wiper_add_test_folder(FOLDER closed_loop PREFIX closed_loop LABEL unit

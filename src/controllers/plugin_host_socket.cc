@@ -19,26 +19,27 @@ std::uint32_t read_u32(const unsigned char* bytes) {
          static_cast<std::uint32_t>(bytes[2]) << 16 | static_cast<std::uint32_t>(bytes[3]) << 24;
 }
 
-// `size` bytes, or the end of the stream, or the deadline.
+// `size` bytes, or the end of the stream, or the deadline. Bytes already
+// there are taken without a poll (the usual case for a reply's payload, and
+// a round trip per control tick is the isolation's whole cost).
 Received receive_bytes(int socket, char* bytes, std::size_t size, Deadline deadline) {
   using Clock = std::chrono::steady_clock;
+  const int flags = deadline == kNoDeadline ? 0 : MSG_DONTWAIT;
   while (size > 0) {
-    int wait_ms = -1;
-    if (deadline != kNoDeadline) {
-      const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
-      if (left <= 0) return Received::kTimedOut;
-      wait_ms = static_cast<int>(std::min<long long>(left, 60000));
+    const ssize_t got = ::recv(socket, bytes, size, flags);
+    if (got > 0) {
+      bytes += got;
+      size -= static_cast<std::size_t>(got);
+      continue;
     }
+    if (got == 0) return Received::kClosed;
+    if (errno == EINTR) continue;
+    if (errno != EAGAIN && errno != EWOULDBLOCK) return Received::kClosed;
+    const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0) return Received::kTimedOut;
     pollfd wait_for{socket, POLLIN, 0};
-    const int ready = ::poll(&wait_for, 1, wait_ms);
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready < 0) return Received::kClosed;
-    if (ready == 0) continue;  // the deadline is checked at the top
-    const ssize_t got = ::recv(socket, bytes, size, MSG_DONTWAIT);
-    if (got < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
-    if (got <= 0) return Received::kClosed;
-    bytes += got;
-    size -= static_cast<std::size_t>(got);
+    const int ready = ::poll(&wait_for, 1, static_cast<int>(std::min<long long>(left, 60000)));
+    if (ready < 0 && errno != EINTR) return Received::kClosed;
   }
   return Received::kWhole;
 }

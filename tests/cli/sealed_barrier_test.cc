@@ -21,17 +21,20 @@ namespace {
 
 struct Found {
   long description = -1, restitution = -1, mappings = 0;
+  std::string descriptors;
 };
 
 // The probe's report in the program's stderr (the host's stderr is the program's).
 Found probe_report(const std::string& err) {
-  static const std::regex line("barrier-probe: description ([0-9]+) restitution ([0-9]+) \\(([0-9]+) mappings");
+  static const std::regex line(
+      "barrier-probe: description ([0-9]+) restitution ([0-9]+) \\(([0-9]+) mappings[^)]*\\) fds: ([0-9 ]*)");
   std::smatch match;
   Found found;
   if (std::regex_search(err, match, line)) {
     found.description = std::stol(match[1]);
     found.restitution = std::stol(match[2]);
     found.mappings = std::stol(match[3]);
+    found.descriptors = match[4];
   }
   return found;
 }
@@ -62,6 +65,8 @@ TEST(SealedBarrier, APluginInItsHostFindsNothingOfTheScenario) {
   EXPECT_EQ(found.description, 0);
   EXPECT_EQ(found.restitution, 0);
   EXPECT_GT(found.mappings, 5);  // it did search: the host's own code, stack, heap
+  // stdin, stdout, stderr and the socket: nothing of the program's leaks into the exec.
+  EXPECT_EQ(found.descriptors, "0 1 2 3");
 }
 
 TEST(SealedBarrier, TheSameProbeInProcessFindsBoth) {

@@ -19,3 +19,7 @@ endforeach()
 # The examples/ plugins, built against the SDK target of this build as a user
 # builds them against the installed one (tests/cli/examples_test.cc runs them).
 add_subdirectory(${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+# A plugin host that breaks the protocol on demand (tests/controllers/plugin_host_test.cc).
+add_executable(fake_plugin_host fake_plugin_host.cc)
+target_link_libraries(fake_plugin_host PRIVATE wiper_controllers)
+wiper_configure_target(fake_plugin_host)

@@ -5,18 +5,21 @@
 // one in the scenario's description, one in the digits of the plant's true
 // restitution. It prints what it found on stderr, one line:
 //
-//   barrier-probe: description <n> restitution <m> (<k> mappings, <b> bytes read)
+//   barrier-probe: description <n> restitution <m> (<k> mappings, <b> bytes read) fds: 0 1 2 3
 //
+// ending with the file descriptors open in its process.
 // The markers are kept here XOR-ed with a key, and compared byte by byte
 // through the key, so that the probe's own memory never holds them in clear.
 // It holds the arms at rest.
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -113,7 +116,7 @@ class Probe {
       char permissions[8] = {0};
       if (std::sscanf(line.c_str(), "%llx-%llx %7s", &from, &to, permissions) != 3 || permissions[0] != 'r') continue;
       // The sanitizers' shadow memory: terabytes of zeros, not the program's data.
-      if (to - from > (1ull << 36)) continue;
+      if (to - from > (1ull << 32)) continue;
       ++tally_.mappings;
       for (unsigned long long at = from; at < to; at += kChunk) {
         const auto want = static_cast<std::size_t>(std::min<unsigned long long>(kChunk + kOverlap, to - at));
@@ -129,6 +132,24 @@ class Probe {
   }
 };
 
+// The open descriptors, but for the one that lists them.
+std::string open_descriptors() {
+  std::string list;
+  DIR* directory = ::opendir("/proc/self/fd");
+  if (!directory) return "?";
+  const int own = ::dirfd(directory);
+  std::vector<int> fds;
+  while (const dirent* entry = ::readdir(directory))
+    if (entry->d_name[0] != '.' && std::atoi(entry->d_name) != own) fds.push_back(std::atoi(entry->d_name));
+  ::closedir(directory);
+  std::sort(fds.begin(), fds.end());
+  for (int fd : fds) {
+    if (!list.empty()) list.append(" ");
+    list.append(std::to_string(fd));  // append: g++ 12 warns falsely (-Wrestrict) on operator+
+  }
+  return list;
+}
+
 }  // namespace
 
 class BarrierProbe {
@@ -141,8 +162,8 @@ class BarrierProbe {
     if (searched_) return;
     searched_ = true;
     const Tally tally = Probe().run();
-    std::fprintf(stderr, "barrier-probe: description %ld restitution %ld (%ld mappings, %llu bytes read)\n",
-                 tally.description, tally.restitution, tally.mappings, tally.bytes);
+    std::fprintf(stderr, "barrier-probe: description %ld restitution %ld (%ld mappings, %llu bytes read) fds: %s\n",
+                 tally.description, tally.restitution, tally.mappings, tally.bytes, open_descriptors().c_str());
     std::fflush(stderr);
   }
   void on_impact(const wiper::sdk::Impact&) {}
