@@ -42,7 +42,7 @@ int high_cloexec(int fd) {
 }
 
 // The child between fork and exec: only async-signal-safe calls.
-[[noreturn]] void become_host(char* const* argv, int socket, int null_input, pid_t parent) {
+[[noreturn]] void become_host(char* const* argv, int socket, int null_input, pid_t parent, long open_max) {
   // Die with the parent: a plugin blocked in a call would otherwise outlive
   // a program killed before it could kill its host.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -55,8 +55,7 @@ int high_cloexec(int fd) {
   if (::dup2(socket, kPluginHostSocketFd) < 0 || ::dup2(null_input, 0) < 0 || ::dup2(2, 1) < 0) ::_exit(127);
   // Everything else goes, whether or not it was opened close-on-exec.
   if (::syscall(SYS_close_range, kPluginHostSocketFd + 1, ~0u, 0) != 0) {
-    const long open_max = ::sysconf(_SC_OPEN_MAX);
-    for (long fd = kPluginHostSocketFd + 1; fd < (open_max > 0 ? open_max : 1024); ++fd) ::close(static_cast<int>(fd));
+    for (long fd = kPluginHostSocketFd + 1; fd < open_max; ++fd) ::close(static_cast<int>(fd));
   }
   ::execv(argv[0], argv);
   ::_exit(127);
@@ -81,8 +80,9 @@ HostProcess::HostProcess(const std::vector<std::string>& argv) {
     throw std::runtime_error(std::string("cannot set up the plugin host's descriptors: ") + std::strerror(errno));
   }
   const pid_t parent = ::getpid();
+  const long open_max = ::sysconf(_SC_OPEN_MAX);  // before the fork: sysconf is not async-signal-safe
   const pid_t pid = ::fork();
-  if (pid == 0) become_host(args.data(), child_end, null_input, parent);
+  if (pid == 0) become_host(args.data(), child_end, null_input, parent, open_max > 0 ? open_max : 1024);
   const int fork_error = errno;
   ::close(child_end);
   ::close(null_input);
