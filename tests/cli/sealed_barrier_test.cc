@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
+#include <cstdio>
 #include <string>
 
 #include "run_wiper.h"
@@ -26,16 +26,16 @@ struct Found {
 
 // The probe's report in the program's stderr (the host's stderr is the program's).
 Found probe_report(const std::string& err) {
-  static const std::regex line(
-      "barrier-probe: description ([0-9]+) restitution ([0-9]+) \\(([0-9]+) mappings[^)]*\\) fds: ([0-9 ]*)");
-  std::smatch match;
   Found found;
-  if (std::regex_search(err, match, line)) {
-    found.description = std::stol(match[1]);
-    found.restitution = std::stol(match[2]);
-    found.mappings = std::stol(match[3]);
-    found.descriptors = match[4];
-  }
+  const std::size_t at = err.find("barrier-probe: ");
+  if (at == std::string::npos) return found;
+  const std::string line = err.substr(at, err.find('\n', at) - at);
+  unsigned long long bytes = 0;
+  if (std::sscanf(line.c_str(), "barrier-probe: description %ld restitution %ld (%ld mappings, %llu bytes read)",
+                  &found.description, &found.restitution, &found.mappings, &bytes) != 4)
+    return Found{};
+  const std::size_t fds = line.find(" fds: ");
+  if (fds != std::string::npos) found.descriptors = line.substr(fds + 6);
   return found;
 }
 
