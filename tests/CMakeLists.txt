@@ -11,7 +11,11 @@ function(wiper_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   wiper_configure_target(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  # A test that runs a plugin in its own process finds the C plugin host here
+  # (its executable is not next to the test's: controllers/plugin_host.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${ARG_LABEL}
+                       ENVIRONMENT WIPER_PLUGIN_HOST=${PROJECT_BINARY_DIR}/wiper-plugin-host)
+  add_dependencies(${name} wiper-plugin-host)
 endfunction()
 
 # A target that runs the wiper program: it knows the program's path and the
@@ -63,6 +67,13 @@ function(wiper_add_test_folder)
 endfunction()
 
 add_subdirectory(plugins)
+set(wiper_malformed_plugins "")
+set(wiper_malformed_plugin_definitions "")
+foreach(malformation RANGE 1 8)
+  list(APPEND wiper_malformed_plugins malformed_plugin_${malformation})
+  list(APPEND wiper_malformed_plugin_definitions
+       WIPER_MALFORMED_PLUGIN_${malformation}="$<TARGET_FILE:malformed_plugin_${malformation}>")
+endforeach()
 add_subdirectory(barrier)
 
 wiper_add_test_folder(FOLDER analytic PREFIX analytic LABEL unit LIBS wiper_analytic)
@@ -71,7 +82,11 @@ wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wipe
               WIPER_WRONG_VERSION_PLUGIN="$<TARGET_FILE:wrong_version_plugin>"
               WIPER_NO_ENTRY_PLUGIN="$<TARGET_FILE:no_entry_plugin>"
               WIPER_FAULTY_PLUGIN="$<TARGET_FILE:faulty_plugin>"
-  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin)
+              WIPER_ADAPTER_PLUGIN="$<TARGET_FILE:adapter_plugin>"
+              WIPER_FAKE_PLUGIN_HOST="$<TARGET_FILE:fake_plugin_host>"
+              ${wiper_malformed_plugin_definitions}
+  DEPENDS example_plugin wrong_version_plugin no_entry_plugin faulty_plugin adapter_plugin fake_plugin_host
+          ${wiper_malformed_plugins})
 wiper_add_test_folder(FOLDER sensors PREFIX sensors LABEL unit LIBS wiper_sensors)
 # Closed loops: controllers on the analytic plants, through the sensors.
 wiper_add_test_folder(FOLDER closed_loop PREFIX closed_loop LABEL unit
