@@ -1,0 +1,6 @@
+from wiper_control import Controller
+
+
+class Forgetful(Controller):
+    def on_impact(self, event):
+        pass
