@@ -64,6 +64,7 @@ endfunction()
 
 add_subdirectory(plugins)
 add_subdirectory(barrier)
+add_subdirectory(python)
 
 wiper_add_test_folder(FOLDER analytic PREFIX analytic LABEL unit LIBS wiper_analytic)
 wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wiper_controllers

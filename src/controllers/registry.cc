@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controllers/plugin_launch.h"
+#include "controllers/python_controller.h"
 #include "core/parameter_error.h"
 
 namespace wiper::controllers {
@@ -27,6 +28,9 @@ std::vector<std::string> ControllerRegistry::names() const {
 
 std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spec,
                                                        PlantKind plant) const {
+  if (!spec.python_path.empty())
+    return load_python_controller(spec.python_path, spec.python_class, spec.parameters, spec.plugin_launch.host,
+                                  plant);
   if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
   const ControllerInfo* info = find(spec.name);
   if (!info) {

@@ -20,6 +20,7 @@ namespace wiper::controllers {
 struct ControllerSpec {
   std::string name;                               // a registered name...
   std::string plugin_path;                        // ...or an external plugin (plugin_abi.h)
+  std::string python_path, python_class;          // ...or a Python controller (python_controller.h)
   PluginLaunch plugin_launch;                     // how the plugin is run (plugin_launch.h)
   std::map<std::string, std::string> parameters;  // name -> text, validated on creation
   ReferenceSchedule reference;                    // for tracking controllers
@@ -43,7 +44,8 @@ class ControllerRegistry {
   // Validates the spec for `plant` (unknown name, wrong plant, bad parameter or
   // reference: ParameterError) and creates the controller; with a plugin_path,
   // loads the external controller instead, as spec.plugin_launch says (the
-  // plugin validates its parameters).
+  // plugin validates its parameters); with a python_path, runs the Python
+  // controller in its own process (plugin_launch.host's timeouts).
   std::unique_ptr<Controller> create(const ControllerSpec& spec, PlantKind plant) const;
 
  private:

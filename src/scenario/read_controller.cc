@@ -1,7 +1,8 @@
 // The controller section: a built-in checked against the registry (name,
-// plant, every parameter and its range) or a plugin (its file must exist; its
-// parameters are the plugin's to check, when it is loaded; where it runs), and
-// the constants the controller is told, which default to the plant's true ones.
+// plant, every parameter and its range), a plugin (its file must exist; its
+// parameters are the plugin's to check, when it is loaded; where it runs) or a
+// Python controller (read_python_controller.cc), and the constants the
+// controller is told, which default to the plant's true ones.
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -135,6 +136,10 @@ std::string read_plugin_path(const MapReader& controller) {
 // there would be silently ignored, so it is refused instead.
 void read_isolation(const MapReader& controller, ControllerSetup& setup) {
   using controllers::PluginIsolation;
+  if (!setup.python_path.empty()) {
+    read_python_isolation(controller, setup);
+    return;
+  }
   if (setup.plugin_path.empty()) {
     for (const char* key : {"isolation", "call_timeout_s"})
       controller.refuse(key, "applies only to controller.plugin",
@@ -178,13 +183,20 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
                                 const ControllerInfo*& info) {
   const MapReader controller(&root.require("controller", "a map with a name (or a plugin) and parameters"),
                              "controller",
-                             {"name", "plugin", "isolation", "call_timeout_s", "parameters", "tick_s",
+                             {"name", "plugin", "python", "class", "isolation", "call_timeout_s", "parameters", "tick_s",
                               "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg"},
                              root.where());
   ControllerSetup setup;
   info = nullptr;
   if (controller.get("name") && controller.get("plugin"))
     controller.fail("plugin", "given with controller.name", "either a built-in name or a plugin, not both");
+  for (const char* other : {"name", "plugin"})
+    if (controller.get(other) && controller.get("python"))
+      controller.fail("python", std::string("given with controller.") + other,
+                      std::string("either a Python controller or controller.") + other + ", not both");
+  if (!controller.get("python"))
+    controller.refuse("class", "applies only to controller.python",
+                      "controller.python, or no class (the class of a Python controller's file)");
   if (controller.get("name")) {
     info = &read_builtin(controller, plant, registry);
     setup.name = info->name;
@@ -192,9 +204,12 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
   } else if (controller.get("plugin")) {
     setup.plugin_path = read_plugin_path(controller);
     setup.parameters = read_plugin_parameters(controller);
+  } else if (controller.get("python")) {
+    read_python_source(controller, setup);
+    setup.parameters = read_plugin_parameters(controller);
   } else {
     throw ScenarioError(controller.where(), controller.key_path("name"), "missing required key",
-                        "a built-in controller (wiper control list) or controller.plugin");
+                        "a built-in controller (wiper control list), controller.plugin or controller.python");
   }
   read_isolation(controller, setup);
   setup.tick_s = controller.number("tick_s", {0, 0.1, kOpen, kClosed, "s"}, 1e-3);

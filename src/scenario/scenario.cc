@@ -86,6 +86,8 @@ controllers::ControllerSpec controller_spec(const Scenario& scenario) {
   controllers::ControllerSpec spec;
   spec.name = scenario.controller.name;
   spec.plugin_path = scenario.controller.plugin_path;
+  spec.python_path = scenario.controller.python_path;
+  spec.python_class = scenario.controller.python_class;
   spec.parameters = scenario.controller.parameters;
   spec.plugin_launch.isolation = scenario.controller.isolation;
   spec.plugin_launch.host.call_timeout_s = scenario.controller.call_timeout_s;

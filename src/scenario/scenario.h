@@ -82,13 +82,16 @@ struct SensorSpec {
 struct ControllerSetup {
   std::string name;         // a registered controller...
   std::string plugin_path;  // ...or an external plugin, made absolute at load
+  std::string python_path;  // ...or a Python controller's file, made absolute at load
+  std::string python_class; // the class in it, when the file holds several ("": the only one)
   // Every parameter as text (registry's convention); for a built-in, the
   // declared defaults of the parameters the file did not give are filled in.
   std::map<std::string, std::string> parameters;
   double tick_s = 1e-3;                 // control period
   // A plugin only: where it runs (controllers/plugin_launch.h) and, in its own
-  // process, how long the plugin host waits for each call. A built-in keeps
-  // these defaults, which mean nothing for it.
+  // process, how long the plugin host waits for each call (a Python
+  // controller always runs in its own process). A built-in keeps these
+  // defaults, which mean nothing for it.
   controllers::PluginIsolation isolation = controllers::PluginIsolation::kProcess;
   double call_timeout_s = controllers::PluginHostOptions{}.call_timeout_s;
   // The constants the controller is told (it may believe wrong values).

@@ -20,6 +20,11 @@ SensorSpec read_sensor(const MapReader& root, const PlantSpec& plant, std::uint6
 ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
                                 const controllers::ControllerRegistry& registry,
                                 const controllers::ControllerInfo*& info);  // read_controller.cc
+// controller.python and controller.class (the file made absolute, relative to
+// the scenario file that names it), and where it runs: always its own
+// process, so isolation: in-process is refused.  // read_python_controller.cc
+void read_python_source(const MapReader& controller, ControllerSetup& setup);
+void read_python_isolation(const MapReader& controller, ControllerSetup& setup);
 controllers::ReferenceSchedule read_reference(const MapReader& root, const PlantSpec& plant,
                                               const controllers::ControllerInfo* info);  // read_reference.cc
 

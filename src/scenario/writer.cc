@@ -78,7 +78,12 @@ void write_motors_and_sensor(YAML::Emitter& out, const Scenario& scenario) {
 void write_controller(YAML::Emitter& out, const Scenario& scenario) {
   const ControllerSetup& controller = scenario.controller;
   out << Key << "controller" << Value << YAML::BeginMap;
-  if (controller.plugin_path.empty()) {
+  if (!controller.python_path.empty()) {
+    // Always in its own process: isolation is not written, its timeout is.
+    out << Key << "python" << Value << YAML::DoubleQuoted << controller.python_path;
+    if (!controller.python_class.empty()) out << Key << "class" << Value << controller.python_class;
+    out << Key << "call_timeout_s" << Value << number(controller.call_timeout_s);
+  } else if (controller.plugin_path.empty()) {
     out << Key << "name" << Value << controller.name;
   } else {
     // The keys the reader takes only for a plugin, and call_timeout_s only in

@@ -1,0 +1,187 @@
+// `wiper run` with a Python controller (controller.python): the example law
+// gives the same impacts as its built-in twin, and each kind of bad law is a
+// refusal before the run or a controller fault naming the file, the line and
+// the method, with everything recorded so far kept.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_directory_reading.h"
+#include "run_wiper.h"
+
+namespace wiper::test {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr int kExitControllerFault = 1;  // cli/exit_codes.h's kExitFailure
+constexpr int kExitRefused = 2;
+
+std::string law(const std::string& name) { return std::string(WIPER_SOURCE_DIR) + "/tests/python/laws/" + name; }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(WiperRunPython, TheExampleLawGivesTheImpactsOfItsBuiltInTwin) {
+  const auto dir = fresh_directory("python-twin");
+  const std::string examples = std::string(WIPER_SOURCE_DIR) + "/examples/python/";
+  for (const char* name : {"period_one_sinusoid", "period_one_sinusoid_builtin"}) {
+    const CommandResult result =
+        run_wiper("run " + examples + name + ".yaml --out " + (dir / name).string());
+    ASSERT_EQ(result.exit_code, 0) << name << ": " << result.out << result.err;
+  }
+  const auto python = true_impacts(dir / "period_one_sinusoid");
+  const auto builtin = true_impacts(dir / "period_one_sinusoid_builtin");
+  ASSERT_EQ(python.size(), 200u);
+  ASSERT_EQ(builtin.size(), python.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < python.size(); ++k) {
+    EXPECT_EQ(python[k].arm, builtin[k].arm) << "impact " << k;
+    largest = std::max(largest, std::abs(python[k].t_s - builtin[k].t_s));
+  }
+  EXPECT_LE(largest, 1e-12) << "the largest difference of the impact times, s";
+  const std::string resolved = read_text(dir / "period_one_sinusoid" / "scenario.yaml");
+  EXPECT_TRUE(contains(resolved, "python: \"" + examples + "period_one_sinusoid.py\"")) << resolved;
+  fs::remove_all(dir);
+}
+
+// The wiper plant with pivots together, the puck thrown between arms that
+// faulty_law.py holds at rest: three impacts before the 1000th tick.
+fs::path python_scenario(const fs::path& dir, const std::string& controller) {
+  fs::create_directories(dir);
+  const auto file = dir / "scenario-in.yaml";
+  std::ofstream(file) << "name: faulty-python\n"
+                      << "plant: {kind: wiper, backend: exact-planar, theta_deg: 40, pivot_separation_m: 0}\n"
+                      << "controller:\n"
+                      << controller
+                      << "initial: {throw: {position_m: [0.05, 0.45]}}\n"
+                      << "stop: {duration_s: 2}\n"
+                      << "output: {write: [impacts, detections, summary, trajectory]}\n";
+  return file;
+}
+
+struct Run {
+  CommandResult result;
+  json summary;
+};
+
+Run run_python(const fs::path& dir, const std::string& controller) {
+  const auto file = python_scenario(dir, controller);
+  Run run;
+  run.result = run_wiper("run " + file.string() + " --out " + (dir / "out").string());
+  if (fs::exists(dir / "out" / "summary.json")) run.summary = json::parse(read_text(dir / "out" / "summary.json"));
+  return run;
+}
+
+std::string faulty(const std::string& fault, const std::string& at, const std::string& more = "") {
+  return "  python: " + law("faulty_law.py") + "\n" + more + "  parameters: {fault: " + fault + ", at: " + at + "}\n";
+}
+
+// A controller fault keeps the resolved scenario, the impacts up to the fault
+// and the recording; its reason names the law's file, line and method.
+void expect_fault_kept(const fs::path& out, const Run& run, const std::string& reason, std::size_t impacts) {
+  EXPECT_EQ(run.result.exit_code, kExitControllerFault) << run.result.out << run.result.err;
+  EXPECT_EQ(run.summary["loop_outcome"], "controller-fault");
+  const std::string summary_reason = run.summary["reason"].get<std::string>();
+  EXPECT_TRUE(contains(summary_reason, reason)) << summary_reason;
+  EXPECT_TRUE(contains(run.result.out, reason)) << run.result.out;
+  EXPECT_EQ(true_impacts(out).size(), impacts);
+  EXPECT_EQ(run.summary["true_impacts"].get<std::size_t>(), impacts);
+  for (const char* file : {"scenario.yaml", "impacts.csv", "trajectory.csv", "recording.json"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
+  const auto dir = fresh_directory("python-raise");
+  const Run run = run_python(dir, faulty("1", "2"));
+  expect_fault_kept(dir / "out", run,
+                    law("faulty_law.py") + ":26 in on_impact: ValueError: impact 2 at t = ", 2);
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, ABlockingCallIsAControllerFaultSayingWhereItWas) {
+  const auto dir = fresh_directory("python-block");
+  const Run run = run_python(dir, faulty("2", "1000", "  call_timeout_s: 0.2\n"));
+  expect_fault_kept(dir / "out", run, "did not answer on_tick within 0.2 s", 3);
+  const std::string reason = run.summary["reason"].get<std::string>();
+  EXPECT_TRUE(contains(reason, law("faulty_law.py") + ":3")) << reason;  // lines 31-32: the loop
+  EXPECT_TRUE(contains(reason, " in on_tick: did not return in time: interrupted here")) << reason;
+  EXPECT_NEAR(run.summary["end_time_s"].get<double>(), 0.999, 1e-9);  // the 1000th tick
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AWrongReturnTypeIsAControllerFaultNamingTheMethod) {
+  const auto dir = fresh_directory("python-wrong-type");
+  const Run run = run_python(dir, faulty("3", "1000"));
+  expect_fault_kept(dir / "out", run,
+                    law("faulty_law.py") + ":28 in on_tick: it returned a str ('at rest'), not a "
+                                           "wiper_control.Command",
+                    3);
+  fs::remove_all(dir);
+}
+
+// A refusal before the run: exit 2, the scenario's location, nothing written.
+void expect_refused(const fs::path& dir, const Run& run, const std::string& where, const std::string& message) {
+  EXPECT_EQ(run.result.exit_code, kExitRefused) << run.result.out << run.result.err;
+  EXPECT_TRUE(contains(run.result.err, (dir / "scenario-in.yaml").string() + ":" + where)) << run.result.err;
+  EXPECT_TRUE(contains(run.result.err, message)) << run.result.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(WiperRunPython, AFileThatDoesNotParseIsRefusedNamingItsLine) {
+  const auto dir = fresh_directory("python-syntax");
+  const Run run = run_python(dir, "  python: " + law("does_not_parse.py") + "\n");
+  expect_refused(dir, run, "4:11: controller.python: ",
+                 law("does_not_parse.py") + ":5:") ;
+  EXPECT_TRUE(contains(run.result.err, "SyntaxError")) << run.result.err;
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AClassWithoutOnTickIsRefusedNamingTheClassAndTheMethod) {
+  const auto dir = fresh_directory("python-no-tick");
+  const Run run = run_python(dir, "  python: " + law("no_on_tick.py") + "\n");
+  expect_refused(dir, run, "4:11: controller.python: ",
+                 law("no_on_tick.py") + ":4 in class Forgetful: no method on_tick");
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AParameterOutOfItsDeclaredRangeIsRefusedAsABuiltInsIs) {
+  const auto dir = fresh_directory("python-range");
+  const Run run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 7}\n");
+  expect_refused(dir, run, "5:", "controller.parameters.fault: 7 is out of range");
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AnExceptionInResetIsRefusedBeforeTheRunNamingTheMethod) {
+  const auto dir = fresh_directory("python-reset");
+  const Run run = run_python(dir, faulty("4", "1"));
+  EXPECT_NE(run.result.exit_code, 0) << run.result.out << run.result.err;
+  EXPECT_TRUE(contains(run.result.out + run.result.err,
+                       law("faulty_law.py") + ":21 in reset: RuntimeError: reset refuses to start"))
+      << run.result.out << run.result.err;
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, InProcessIsRefused) {
+  const auto dir = fresh_directory("python-in-process");
+  const Run run = run_python(dir, "  python: " + law("good_law.py") + "\n  isolation: in-process\n");
+  expect_refused(dir, run, "5:14: controller.isolation: ", "a Python controller cannot run in-process");
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, TheClassIsNamedWhenTheFileHoldsSeveral) {
+  const auto dir = fresh_directory("python-class");
+  const Run several = run_python(dir, "  python: " + law("two_classes.py") + "\n");
+  expect_refused(dir, several, "4:11: controller.python: ", "several controller classes: Left (line 4), Right (line 9)");
+  const Run named = run_python(dir, "  python: " + law("two_classes.py") + "\n  class: Right\n");
+  EXPECT_EQ(named.result.exit_code, 0) << named.result.out << named.result.err;
+  EXPECT_TRUE(contains(read_text(dir / "out" / "scenario.yaml"), "class: Right"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace wiper::test
