@@ -102,6 +102,10 @@ void check_runnable(const Node& tree, const Scenario& scenario) {
                             to_string(plant.kind) + " plant",
                         "a backend that runs now: " + runnable_backends_text());
   }
+  if (!scenario.controller.python_path.empty()) {
+    check_python_controller(tree, scenario);
+    return;
+  }
   if (scenario.controller.plugin_path.empty()) return;
   // Loading is the only way to know that a plugin works and takes its
   // parameters. It is loaded where the run will load it: in its own process, a

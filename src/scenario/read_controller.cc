@@ -47,6 +47,8 @@ std::string range_text(const ParameterSpec& spec) {
   return text;
 }
 
+}  // namespace
+
 void check_parameter(const ParameterSpec& spec, const Node& value, const std::string& path) {
   const std::string expected = "a number in " + range_text(spec);
   if (value.kind != Node::Kind::kScalar)
@@ -60,6 +62,8 @@ void check_parameter(const ParameterSpec& spec, const Node& value, const std::st
   if (!(number >= spec.min && number <= spec.max))
     throw ScenarioError(value.where, path, text + " is out of range", expected);
 }
+
+namespace {
 
 // The given parameters, checked one by one (so that an error points at its
 // line), then completed with the declared defaults.

@@ -6,6 +6,9 @@
 #include <cctype>
 #include <filesystem>
 
+#include "controllers/plugin_description.h"
+#include "controllers/python_controller.h"
+#include "core/parameter_error.h"
 #include "scenario/sections.h"
 
 namespace wiper::scenario {
@@ -48,6 +51,54 @@ void read_python_isolation(const MapReader& controller, ControllerSetup& setup) 
   // The plugin host's own bounds (PluginHostOptions::validate).
   setup.call_timeout_s = controller.number("call_timeout_s", {0, 3600, Bound::kOpen, Bound::kClosed, "s"},
                                            setup.call_timeout_s);
+}
+
+namespace {
+
+const Node* child(const Node* node, const std::string& key) {
+  const MapEntry* entry = node && node->kind == Node::Kind::kMap ? node->entry(key) : nullptr;
+  return entry ? &entry->value : nullptr;
+}
+
+}  // namespace
+
+void check_python_controller(const Node& tree, const Scenario& scenario) {
+  const Node* section = child(&tree, "controller");
+  const Node* python = child(section, "python");
+  const SourceLocation& where = python ? python->where : tree.where;
+  const controllers::ControllerSpec spec = controller_spec(scenario);
+  const auto refused = [&](const ParameterError& error) {
+    return ScenarioError(where, "controller.python", error.what(),
+                         "a Python controller that loads (docs/python-controllers.md)");
+  };
+  controllers::PluginDescription description;
+  try {
+    description = controllers::describe_python_controller(spec.python_path, spec.python_class,
+                                                          spec.plugin_launch.host);
+    controllers::require_plugin_plant(description, scenario.plant.kind);
+  } catch (const ParameterError& error) {
+    throw refused(error);
+  }
+  // The given parameters against the declared table, with a built-in's
+  // messages at each value (read_controller.cc).
+  std::vector<std::string> names;
+  for (const controllers::ParameterSpec& declared : description.parameters) names.push_back(declared.name);
+  const Node* given = child(section, "parameters");
+  const MapReader parameters(given, "controller.parameters", names, section ? section->where : tree.where,
+                             "parameters of " + description.name + " (" + spec.python_path + ")");
+  if (given && given->kind == Node::Kind::kMap)
+    for (const MapEntry& entry : given->entries) {
+      if (entry.value.is_null()) continue;
+      for (const controllers::ParameterSpec& declared : description.parameters)
+        if (declared.name == entry.key) check_parameter(declared, entry.value, parameters.key_path(entry.key));
+    }
+  // Created once, as the run will: a refusal of __init__ comes now.
+  try {
+    controllers::load_python_controller(spec.python_path, spec.python_class, spec.parameters,
+                                        spec.plugin_launch.host, scenario.plant.kind);
+  } catch (const ParameterError& error) {
+    throw refused(error);
+  }
 }
 
 }  // namespace wiper::scenario

@@ -25,6 +25,13 @@ ControllerSetup read_controller(const MapReader& root, const PlantSpec& plant,
 // process, so isolation: in-process is refused.  // read_python_controller.cc
 void read_python_source(const MapReader& controller, ControllerSetup& setup);
 void read_python_isolation(const MapReader& controller, ControllerSetup& setup);
+// One parameter's value against its declaration, as for a built-in (the same
+// messages, at the value).  // read_controller.cc
+void check_parameter(const controllers::ParameterSpec& spec, const Node& value, const std::string& path);
+// check_runnable's part for a Python controller: described (refusals at
+// controller.python), its plants and the given parameters checked against its
+// declared table with a built-in's messages, then created.  // read_python_controller.cc
+void check_python_controller(const Node& tree, const Scenario& scenario);
 controllers::ReferenceSchedule read_reference(const MapReader& root, const PlantSpec& plant,
                                               const controllers::ControllerInfo* info);  // read_reference.cc
 
