@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../csv_columns.h"
 #include "run_directory_reading.h"
 #include "run_wiper.h"
 
@@ -180,6 +181,36 @@ TEST(WiperRunPython, TheClassIsNamedWhenTheFileHoldsSeveral) {
   const Run named = run_python(dir, "  python: " + law("two_classes.py") + "\n  class: Right\n");
   EXPECT_EQ(named.result.exit_code, 0) << named.result.out << named.result.err;
   EXPECT_TRUE(contains(read_text(dir / "out" / "scenario.yaml"), "class: Right"));
+  fs::remove_all(dir);
+}
+
+// A sweep's cells are scenarios like any other: the Python controller is
+// found from the base file's folder and run in each cell, and the cells
+// agree with the built-in twin's.
+TEST(WiperRunPython, ASweepRunsThePythonControllerInEachCell) {
+  const auto dir = fresh_directory("python-sweep");
+  fs::create_directories(dir);
+  const std::string examples = std::string(WIPER_SOURCE_DIR) + "/examples/python/";
+  for (const char* name : {"period_one_sinusoid", "period_one_sinusoid_builtin"}) {
+    const auto sweep = dir / (std::string(name) + "-sweep.yaml");
+    std::ofstream(sweep) << "base: " << examples << name << ".yaml\n"
+                         << "grid: {controller.parameters.amplitude_deg: [11, 13]}\n"
+                         << "set: {stop.impacts: 20}\n";
+    const CommandResult result = run_wiper("sweep " + sweep.string() + " --out " + (dir / name).string() + " --no-plot");
+    ASSERT_EQ(result.exit_code, 0) << name << ": " << result.out << result.err;
+    EXPECT_TRUE(contains(result.out, "2 cells; 0 already finished, ran 2")) << result.out;
+  }
+  // Each cell's hash is its scenario's, which names its controller: the
+  // outcomes and the impacts must agree, not the hashes.
+  const CsvColumns python(read_text(dir / "period_one_sinusoid" / "sweep.csv"));
+  const CsvColumns builtin(read_text(dir / "period_one_sinusoid_builtin" / "sweep.csv"));
+  ASSERT_EQ(python.size(), 2u);
+  ASSERT_EQ(builtin.size(), python.size());
+  for (std::size_t row = 0; row < python.size(); ++row) {
+    EXPECT_EQ(python.text(row, "verdict"), "stabilised") << row;
+    for (const char* column : {"outcome", "verdict", "true_impacts", "end_time_s", "flight_mean_s", "flight_std_s"})
+      EXPECT_EQ(python.text(row, column), builtin.text(row, column)) << row << " " << column;
+  }
   fs::remove_all(dir);
 }
 
