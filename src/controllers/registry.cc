@@ -31,7 +31,7 @@ std::unique_ptr<Controller> ControllerRegistry::create(const ControllerSpec& spe
   if (!spec.python_path.empty())
     return load_python_controller(spec.python_path, spec.python_class, spec.parameters, spec.plugin_launch.host,
                                   plant);
-  if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch);
+  if (!spec.plugin_path.empty()) return load_plugin(spec.plugin_path, spec.parameters, spec.plugin_launch, plant);
   const ControllerInfo* info = find(spec.name);
   if (!info) {
     const auto suggestion = nearest_name(spec.name, names());
