@@ -65,14 +65,14 @@ fs::path python_scenario(const fs::path& dir, const std::string& controller) {
   return file;
 }
 
-struct Run {
+struct PythonRun {
   CommandResult result;
   json summary;
 };
 
-Run run_python(const fs::path& dir, const std::string& controller) {
+PythonRun run_python(const fs::path& dir, const std::string& controller) {
   const auto file = python_scenario(dir, controller);
-  Run run;
+  PythonRun run;
   run.result = run_wiper("run " + file.string() + " --out " + (dir / "out").string());
   if (fs::exists(dir / "out" / "summary.json")) run.summary = json::parse(read_text(dir / "out" / "summary.json"));
   return run;
@@ -84,7 +84,7 @@ std::string faulty(const std::string& fault, const std::string& at, const std::s
 
 // A controller fault keeps the resolved scenario, the impacts up to the fault
 // and the recording; its reason names the law's file, line and method.
-void expect_fault_kept(const fs::path& out, const Run& run, const std::string& reason, std::size_t impacts) {
+void expect_fault_kept(const fs::path& out, const PythonRun& run, const std::string& reason, std::size_t impacts) {
   EXPECT_EQ(run.result.exit_code, kExitControllerFault) << run.result.out << run.result.err;
   EXPECT_EQ(run.summary["loop_outcome"], "controller-fault");
   const std::string summary_reason = run.summary["reason"].get<std::string>();
@@ -98,7 +98,7 @@ void expect_fault_kept(const fs::path& out, const Run& run, const std::string& r
 
 TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
   const auto dir = fresh_directory("python-raise");
-  const Run run = run_python(dir, faulty("1", "2"));
+  const PythonRun run = run_python(dir, faulty("1", "2"));
   expect_fault_kept(dir / "out", run,
                     law("faulty_law.py") + ":26 in on_impact: ValueError: impact 2 at t = ", 2);
   fs::remove_all(dir);
@@ -106,7 +106,7 @@ TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
 
 TEST(WiperRunPython, ABlockingCallIsAControllerFaultSayingWhereItWas) {
   const auto dir = fresh_directory("python-block");
-  const Run run = run_python(dir, faulty("2", "1000", "  call_timeout_s: 0.2\n"));
+  const PythonRun run = run_python(dir, faulty("2", "1000", "  call_timeout_s: 0.2\n"));
   expect_fault_kept(dir / "out", run, "did not answer on_tick within 0.2 s", 3);
   const std::string reason = run.summary["reason"].get<std::string>();
   EXPECT_TRUE(contains(reason, law("faulty_law.py") + ":3")) << reason;  // lines 31-32: the loop
@@ -117,7 +117,7 @@ TEST(WiperRunPython, ABlockingCallIsAControllerFaultSayingWhereItWas) {
 
 TEST(WiperRunPython, AWrongReturnTypeIsAControllerFaultNamingTheMethod) {
   const auto dir = fresh_directory("python-wrong-type");
-  const Run run = run_python(dir, faulty("3", "1000"));
+  const PythonRun run = run_python(dir, faulty("3", "1000"));
   expect_fault_kept(dir / "out", run,
                     law("faulty_law.py") + ":28 in on_tick: it returned a str ('at rest'), not a "
                                            "wiper_control.Command",
@@ -126,7 +126,7 @@ TEST(WiperRunPython, AWrongReturnTypeIsAControllerFaultNamingTheMethod) {
 }
 
 // A refusal before the run: exit 2, the scenario's location, nothing written.
-void expect_refused(const fs::path& dir, const Run& run, const std::string& where, const std::string& message) {
+void expect_refused(const fs::path& dir, const PythonRun& run, const std::string& where, const std::string& message) {
   EXPECT_EQ(run.result.exit_code, kExitRefused) << run.result.out << run.result.err;
   EXPECT_TRUE(contains(run.result.err, (dir / "scenario-in.yaml").string() + ":" + where)) << run.result.err;
   EXPECT_TRUE(contains(run.result.err, message)) << run.result.err;
@@ -135,7 +135,7 @@ void expect_refused(const fs::path& dir, const Run& run, const std::string& wher
 
 TEST(WiperRunPython, AFileThatDoesNotParseIsRefusedNamingItsLine) {
   const auto dir = fresh_directory("python-syntax");
-  const Run run = run_python(dir, "  python: " + law("does_not_parse.py") + "\n");
+  const PythonRun run = run_python(dir, "  python: " + law("does_not_parse.py") + "\n");
   expect_refused(dir, run, "4:11: controller.python: ",
                  law("does_not_parse.py") + ":5:") ;
   EXPECT_TRUE(contains(run.result.err, "SyntaxError")) << run.result.err;
@@ -144,7 +144,7 @@ TEST(WiperRunPython, AFileThatDoesNotParseIsRefusedNamingItsLine) {
 
 TEST(WiperRunPython, AClassWithoutOnTickIsRefusedNamingTheClassAndTheMethod) {
   const auto dir = fresh_directory("python-no-tick");
-  const Run run = run_python(dir, "  python: " + law("no_on_tick.py") + "\n");
+  const PythonRun run = run_python(dir, "  python: " + law("no_on_tick.py") + "\n");
   expect_refused(dir, run, "4:11: controller.python: ",
                  law("no_on_tick.py") + ":4 in class Forgetful: no method on_tick");
   fs::remove_all(dir);
@@ -152,14 +152,14 @@ TEST(WiperRunPython, AClassWithoutOnTickIsRefusedNamingTheClassAndTheMethod) {
 
 TEST(WiperRunPython, AParameterOutOfItsDeclaredRangeIsRefusedAsABuiltInsIs) {
   const auto dir = fresh_directory("python-range");
-  const Run run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 7}\n");
+  const PythonRun run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 7}\n");
   expect_refused(dir, run, "5:", "controller.parameters.fault: 7 is out of range");
   fs::remove_all(dir);
 }
 
 TEST(WiperRunPython, AnExceptionInResetIsRefusedBeforeTheRunNamingTheMethod) {
   const auto dir = fresh_directory("python-reset");
-  const Run run = run_python(dir, faulty("4", "1"));
+  const PythonRun run = run_python(dir, faulty("4", "1"));
   EXPECT_NE(run.result.exit_code, 0) << run.result.out << run.result.err;
   EXPECT_TRUE(contains(run.result.out + run.result.err,
                        law("faulty_law.py") + ":21 in reset: RuntimeError: reset refuses to start"))
@@ -169,16 +169,16 @@ TEST(WiperRunPython, AnExceptionInResetIsRefusedBeforeTheRunNamingTheMethod) {
 
 TEST(WiperRunPython, InProcessIsRefused) {
   const auto dir = fresh_directory("python-in-process");
-  const Run run = run_python(dir, "  python: " + law("good_law.py") + "\n  isolation: in-process\n");
+  const PythonRun run = run_python(dir, "  python: " + law("good_law.py") + "\n  isolation: in-process\n");
   expect_refused(dir, run, "5:14: controller.isolation: ", "a Python controller cannot run in-process");
   fs::remove_all(dir);
 }
 
 TEST(WiperRunPython, TheClassIsNamedWhenTheFileHoldsSeveral) {
   const auto dir = fresh_directory("python-class");
-  const Run several = run_python(dir, "  python: " + law("two_classes.py") + "\n");
+  const PythonRun several = run_python(dir, "  python: " + law("two_classes.py") + "\n");
   expect_refused(dir, several, "4:11: controller.python: ", "several controller classes: Left (line 4), Right (line 9)");
-  const Run named = run_python(dir, "  python: " + law("two_classes.py") + "\n  class: Right\n");
+  const PythonRun named = run_python(dir, "  python: " + law("two_classes.py") + "\n  class: Right\n");
   EXPECT_EQ(named.result.exit_code, 0) << named.result.out << named.result.err;
   EXPECT_TRUE(contains(read_text(dir / "out" / "scenario.yaml"), "class: Right"));
   fs::remove_all(dir);
