@@ -60,6 +60,19 @@ const Node* child(const Node* node, const std::string& key) {
   return entry ? &entry->value : nullptr;
 }
 
+// A refusal of the file itself ("controller.python" = the file, allowed "a
+// controller that loads...", reason) reads best as its reason alone, which
+// names the file and the line; any other (a plant, a parameter) as it is.
+std::string problem_of(const ParameterError& error) {
+  const std::string message = error.what();
+  if (error.name() != "controller.python") return message;
+  const std::string plain = ParameterError(error.name(), error.value(), error.allowed()).what();
+  if (message.size() > plain.size() + 3 && message.compare(0, plain.size() + 2, plain + " (") == 0 &&
+      message.back() == ')')
+    return message.substr(plain.size() + 2, message.size() - plain.size() - 3);
+  return message;
+}
+
 }  // namespace
 
 void check_python_controller(const Node& tree, const Scenario& scenario) {
@@ -68,7 +81,7 @@ void check_python_controller(const Node& tree, const Scenario& scenario) {
   const SourceLocation& where = python ? python->where : tree.where;
   const controllers::ControllerSpec spec = controller_spec(scenario);
   const auto refused = [&](const ParameterError& error) {
-    return ScenarioError(where, "controller.python", error.what(),
+    return ScenarioError(where, "controller.python", problem_of(error),
                          "a Python controller that loads (docs/python-controllers.md)");
   };
   controllers::PluginDescription description;

@@ -83,7 +83,9 @@ std::string faulty(const std::string& fault, const std::string& at, const std::s
 }
 
 // A controller fault keeps the resolved scenario, the impacts up to the fault
-// and the recording; its reason names the law's file, line and method.
+// and, once the loop has run, the trajectory and the recording; its reason
+// names the law's file, line and method. (A reset that fails ends the run
+// before its first tick: nothing has been sampled.)
 void expect_fault_kept(const fs::path& out, const PythonRun& run, const std::string& reason, std::size_t impacts) {
   EXPECT_EQ(run.result.exit_code, kExitControllerFault) << run.result.out << run.result.err;
   EXPECT_EQ(run.summary["loop_outcome"], "controller-fault");
@@ -92,8 +94,9 @@ void expect_fault_kept(const fs::path& out, const PythonRun& run, const std::str
   EXPECT_TRUE(contains(run.result.out, reason)) << run.result.out;
   EXPECT_EQ(true_impacts(out).size(), impacts);
   EXPECT_EQ(run.summary["true_impacts"].get<std::size_t>(), impacts);
-  for (const char* file : {"scenario.yaml", "impacts.csv", "trajectory.csv", "recording.json"})
-    EXPECT_TRUE(fs::exists(out / file)) << file;
+  for (const char* file : {"scenario.yaml", "impacts.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  if (impacts > 0)  // the loop ran: its samples too
+    for (const char* file : {"trajectory.csv", "recording.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
 }
 
 TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
@@ -136,34 +139,40 @@ void expect_refused(const fs::path& dir, const PythonRun& run, const std::string
 TEST(WiperRunPython, AFileThatDoesNotParseIsRefusedNamingItsLine) {
   const auto dir = fresh_directory("python-syntax");
   const PythonRun run = run_python(dir, "  python: " + law("does_not_parse.py") + "\n");
-  expect_refused(dir, run, "4:11: controller.python: ",
-                 law("does_not_parse.py") + ":5:") ;
-  EXPECT_TRUE(contains(run.result.err, "SyntaxError")) << run.result.err;
+  expect_refused(dir, run, "4:11: controller.python: " + law("does_not_parse.py") +
+                                ":5:28: SyntaxError: expected ':' (the file does not parse)",
+                 "expected a Python controller that loads");
   fs::remove_all(dir);
 }
 
 TEST(WiperRunPython, AClassWithoutOnTickIsRefusedNamingTheClassAndTheMethod) {
   const auto dir = fresh_directory("python-no-tick");
   const PythonRun run = run_python(dir, "  python: " + law("no_on_tick.py") + "\n");
-  expect_refused(dir, run, "4:11: controller.python: ",
-                 law("no_on_tick.py") + ":4 in class Forgetful: no method on_tick");
+  expect_refused(dir, run, "4:11: controller.python: " + law("no_on_tick.py") +
+                                ":4 in class Forgetful: no method on_tick",
+                 "expected a Python controller that loads");
   fs::remove_all(dir);
 }
 
 TEST(WiperRunPython, AParameterOutOfItsDeclaredRangeIsRefusedAsABuiltInsIs) {
   const auto dir = fresh_directory("python-range");
   const PythonRun run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 7}\n");
-  expect_refused(dir, run, "5:", "controller.parameters.fault: 7 is out of range");
+  // As a built-in's: at the value, the declared range.
+  expect_refused(dir, run, "5:23: controller.parameters.fault: 7 is out of range; expected a number in [0, 4]", "");
   fs::remove_all(dir);
 }
 
-TEST(WiperRunPython, AnExceptionInResetIsRefusedBeforeTheRunNamingTheMethod) {
+TEST(WiperRunPython, AnUnknownParameterIsRefusedWithTheNearestDeclaredOne) {
+  const auto dir = fresh_directory("python-unknown");
+  const PythonRun run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fualt: 1}\n");
+  expect_refused(dir, run, "5:16: controller.parameters.fualt: unknown key", "did you mean fault?");
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AnExceptionInResetIsAControllerFaultNamingTheMethod) {
   const auto dir = fresh_directory("python-reset");
   const PythonRun run = run_python(dir, faulty("4", "1"));
-  EXPECT_NE(run.result.exit_code, 0) << run.result.out << run.result.err;
-  EXPECT_TRUE(contains(run.result.out + run.result.err,
-                       law("faulty_law.py") + ":21 in reset: RuntimeError: reset refuses to start"))
-      << run.result.out << run.result.err;
+  expect_fault_kept(dir / "out", run, law("faulty_law.py") + ":21 in reset: RuntimeError: reset refuses to start", 0);
   fs::remove_all(dir);
 }
 
@@ -177,7 +186,10 @@ TEST(WiperRunPython, InProcessIsRefused) {
 TEST(WiperRunPython, TheClassIsNamedWhenTheFileHoldsSeveral) {
   const auto dir = fresh_directory("python-class");
   const PythonRun several = run_python(dir, "  python: " + law("two_classes.py") + "\n");
-  expect_refused(dir, several, "4:11: controller.python: ", "several controller classes: Left (line 4), Right (line 9)");
+  expect_refused(dir, several,
+                 "4:11: controller.python: " + law("two_classes.py") +
+                     ": several controller classes: Left (line 4), Right (line 9); name one with controller.class",
+                 "expected a Python controller that loads");
   const PythonRun named = run_python(dir, "  python: " + law("two_classes.py") + "\n  class: Right\n");
   EXPECT_EQ(named.result.exit_code, 0) << named.result.out << named.result.err;
   EXPECT_TRUE(contains(read_text(dir / "out" / "scenario.yaml"), "class: Right"));
