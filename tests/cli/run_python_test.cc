@@ -95,8 +95,9 @@ void expect_fault_kept(const fs::path& out, const PythonRun& run, const std::str
   EXPECT_EQ(true_impacts(out).size(), impacts);
   EXPECT_EQ(run.summary["true_impacts"].get<std::size_t>(), impacts);
   for (const char* file : {"scenario.yaml", "impacts.csv", "summary.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
-  if (impacts > 0)  // the loop ran: its samples too
+  if (impacts > 0) {  // the loop ran: its samples too
     for (const char* file : {"trajectory.csv", "recording.json"}) EXPECT_TRUE(fs::exists(out / file)) << file;
+  }
 }
 
 TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
