@@ -14,6 +14,7 @@ target_link_libraries(render_bench PRIVATE wiper_render)
 if(TARGET controller_bench)
   target_link_libraries(controller_bench PRIVATE wiper_controllers)
   target_compile_definitions(controller_bench PRIVATE WIPER_EXAMPLE_PLUGIN="$<TARGET_FILE:example_plugin>"
-                             WIPER_PLUGIN_HOST_EXECUTABLE="$<TARGET_FILE:wiper-plugin-host>")
+                             WIPER_PLUGIN_HOST_EXECUTABLE="$<TARGET_FILE:wiper-plugin-host>"
+                             WIPER_EXAMPLE_LAW="${PROJECT_SOURCE_DIR}/tests/python/laws/example_law.py")
   add_dependencies(controller_bench example_plugin wiper-plugin-host)
 endif()

@@ -9,6 +9,11 @@
 //                                         iterations, so that a change of the
 //                                         machine's load moves both: its
 //                                         counter `ratio` is process / in-process
+//   BM_PythonTick                         the Python host (python_controller.h)
+//                                         running the Python twin of the plugin
+//   BM_PythonOverOthers                   in process, the C host and the Python
+//                                         host interleaved: per-tick counters
+//                                         and the Python host's ratios to both
 
 #include <benchmark/benchmark.h>
 
@@ -17,6 +22,7 @@
 #include <memory>
 
 #include "controllers/plugin_launch.h"
+#include "controllers/python_controller.h"
 
 namespace wiper::controllers {
 namespace {
@@ -75,6 +81,60 @@ void BM_ProcessOverInProcess(benchmark::State& state) {
   state.counters["ratio"] = there_s / here_s;
 }
 BENCHMARK(BM_ProcessOverInProcess);
+
+// The Python host (controllers/python_controller.h) running the Python twin
+// of the example plugin (tests/python/laws/example_law.py): the same sine per
+// arm, so the difference is the interpreter's and its protocol's.
+std::unique_ptr<Controller> example_law() {
+  PluginHostOptions options;
+  auto controller = load_python_controller(WIPER_EXAMPLE_LAW, "", {{"amplitude", "0.15"}, {"omega_radps", "3.4"}},
+                                           options, PlantKind::kWiper);
+  PlantConstants constants;
+  constants.kind = PlantKind::kWiper;
+  constants.arm_count = 2;
+  controller->reset(constants, 0.0);
+  return controller;
+}
+
+void BM_PythonTick(benchmark::State& state) {
+  const auto controller = example_law();
+  ArmMeasurement arms;
+  arms.arm_count = 2;
+  long count = 0;
+  for (auto _ : state) tick(*controller, arms, count);
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_PythonTick);
+
+// In process, the C plugin host and the Python host interleaved in the same
+// iterations: counters per tick and the ratios python / in-process and
+// python / C host.
+void BM_PythonOverOthers(benchmark::State& state) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kTicks = 1000;  // per controller and iteration
+  const auto here = example_plugin(PluginIsolation::kInProcess);
+  const auto c_host = example_plugin(PluginIsolation::kProcess);
+  const auto python = example_law();
+  Controller* controllers[] = {here.get(), c_host.get(), python.get()};
+  ArmMeasurement arms;
+  arms.arm_count = 2;
+  long counts[3] = {0, 0, 0};
+  double seconds[3] = {0, 0, 0};
+  for (auto _ : state) {
+    for (int k = 0; k < 3; ++k) {
+      const auto start = Clock::now();
+      for (int i = 0; i < kTicks; ++i) tick(*controllers[k], arms, counts[k]);
+      seconds[k] += std::chrono::duration<double>(Clock::now() - start).count();
+    }
+  }
+  const double ticks = static_cast<double>(state.iterations()) * kTicks;
+  state.counters["in_process_us"] = 1e6 * seconds[0] / ticks;
+  state.counters["c_host_us"] = 1e6 * seconds[1] / ticks;
+  state.counters["python_us"] = 1e6 * seconds[2] / ticks;
+  state.counters["python_over_in_process"] = seconds[2] / seconds[0];
+  state.counters["python_over_c_host"] = seconds[2] / seconds[1];
+}
+BENCHMARK(BM_PythonOverOthers);
 
 }  // namespace
 }  // namespace wiper::controllers
