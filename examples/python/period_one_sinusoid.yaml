@@ -1,8 +1,9 @@
 # Chapter 6's open-loop period-one orbit on Wiper's exact planar model,
 # driven by the Python law of period_one_sinusoid.py: the sinusoid (6.62)
 # with the impact phase (6.58), at theta = 40 deg, e = 0.5, the frequency set
-# so that the impacts happen 0.70 m from the vertex (6.57), the pivots
-# together (the puck cannot fall between the arms), started 2% off the orbit.
+# so that the impacts happen 0.175 m from the vertex (6.57) (flights of
+# pi/omega = 0.386 s), the pivots together (the puck cannot fall between the
+# arms), started 2% off the orbit.
 #
 #   wiper run examples/python/period_one_sinusoid.yaml
 #
@@ -20,7 +21,7 @@ controller:
   python: period_one_sinusoid.py  # relative to this file
   parameters:
     amplitude_deg: 12
-    omega_radps: 4.0734
+    omega_radps: 8.1468
     m: 1
 initial:
   orbit: {n: 1, m: 1, perturbation: 0.02}

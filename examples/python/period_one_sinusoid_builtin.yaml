@@ -14,7 +14,7 @@ controller:
   name: sinusoidal
   parameters:
     amplitude_deg: 12
-    omega_radps: 4.0734
+    omega_radps: 8.1468
     m: 1
 initial:
   orbit: {n: 1, m: 1, perturbation: 0.02}
