@@ -9,6 +9,7 @@
 #include "cli/exit_codes.h"
 #include "controllers/plugin_launch.h"
 #include "controllers/plugin_search.h"
+#include "controllers/python_controller.h"
 #include "controllers/registry.h"
 #include "report/text_table.h"
 
@@ -43,6 +44,23 @@ Json plugin_list(const std::string& given) {
                        {"summary", summary},
                        {"library", path},
                        {"abi_version", description.abi_version},
+                       {"plants", plants},
+                       {"parameters", parameter_list(description.parameters)}}});
+}
+
+// One Python controller class, described by its own Python host
+// (controllers/python_controller.h).
+Json python_list(const std::string& given, const std::string& class_name) {
+  const std::string path = std::filesystem::absolute(given).lexically_normal().string();
+  const controllers::PluginDescription description =
+      controllers::describe_python_controller(path, class_name, {});
+  Json plants = Json::array();
+  for (PlantKind kind : description.plants) plants.push_back(to_string(kind));
+  if (description.plants.empty())
+    for (PlantKind kind : {PlantKind::kBall, PlantKind::kSquareWedge, PlantKind::kWiper}) plants.push_back(to_string(kind));
+  return Json::array({{{"name", description.name},
+                       {"summary", "Python controller " + path},
+                       {"python", path},
                        {"plants", plants},
                        {"parameters", parameter_list(description.parameters)}}});
 }
@@ -93,9 +111,17 @@ void register_control_command(CLI::App& parent, std::function<int()>& action) {
   list->add_flag("--json", *json, "print machine-readable JSON instead of tables");
   list->add_option("--plugin", *plugin,
                    "list this plugin instead (a shared library's path, or a name found in WIPER_PLUGIN_PATH)");
-  list->callback([&action, json, plugin] {
-    action = [json, plugin] {
-      const Json controllers = plugin->empty() ? controller_list() : plugin_list(*plugin);
+  auto python = std::make_shared<std::string>();
+  auto python_class = std::make_shared<std::string>();
+  list->add_option("--python", *python, "list this Python controller instead (a Python file, docs/python-controllers.md)")
+      ->excludes("--plugin");
+  list->add_option("--class", *python_class, "with --python: the class, when the file holds several")
+      ->needs("--python");
+  list->callback([&action, json, plugin, python, python_class] {
+    action = [json, plugin, python, python_class] {
+      const Json controllers = !python->empty()   ? python_list(*python, *python_class)
+                               : !plugin->empty() ? plugin_list(*plugin)
+                                                  : controller_list();
       std::cout << (*json ? controllers.dump(2) + "\n" : list_text(controllers));
       return kExitOk;
     };

@@ -197,6 +197,25 @@ TEST(WiperRunPython, TheClassIsNamedWhenTheFileHoldsSeveral) {
   fs::remove_all(dir);
 }
 
+TEST(WiperControlList, ListsAPythonControllersDeclaredParameters) {
+  const std::string file = std::string(WIPER_SOURCE_DIR) + "/examples/python/period_one_sinusoid.py";
+  const CommandResult result = run_wiper("control list --json --python " + file);
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const json list = json::parse(result.out);
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list[0]["name"], "PeriodOneSinusoid");
+  EXPECT_EQ(list[0]["plants"], json::array({"wiper"}));
+  ASSERT_EQ(list[0]["parameters"].size(), 4u);
+  EXPECT_EQ(list[0]["parameters"][0]["name"], "amplitude_deg");
+  EXPECT_EQ(list[0]["parameters"][0]["max"], 45.0);
+  const CommandResult several = run_wiper("control list --python " + law("two_classes.py"));
+  EXPECT_EQ(several.exit_code, 2);
+  EXPECT_TRUE(contains(several.err, "several controller classes")) << several.err;
+  const CommandResult named = run_wiper("control list --python " + law("two_classes.py") + " --class Right");
+  EXPECT_EQ(named.exit_code, 0) << named.err;
+  EXPECT_TRUE(contains(named.out, "Right (ball, square-wedge, wiper): Python controller")) << named.out;
+}
+
 // A sweep's cells are scenarios like any other: the Python controller is
 // found from the base file's folder and run in each cell, and the cells
 // agree with the built-in twin's.
