@@ -104,7 +104,7 @@ TEST(WiperRunPython, AnExceptionInOnImpactIsAControllerFaultNamingTheLine) {
   const auto dir = fresh_directory("python-raise");
   const PythonRun run = run_python(dir, faulty("1", "2"));
   expect_fault_kept(dir / "out", run,
-                    law("faulty_law.py") + ":26 in on_impact: ValueError: impact 2 at t = ", 2);
+                    law("faulty_law.py") + ":35 in on_impact: ValueError: impact 2 at t = ", 2);
   fs::remove_all(dir);
 }
 
@@ -113,7 +113,7 @@ TEST(WiperRunPython, ABlockingCallIsAControllerFaultSayingWhereItWas) {
   const PythonRun run = run_python(dir, faulty("2", "1000", "  call_timeout_s: 0.2\n"));
   expect_fault_kept(dir / "out", run, "did not answer on_tick within 0.2 s", 3);
   const std::string reason = run.summary["reason"].get<std::string>();
-  EXPECT_TRUE(contains(reason, law("faulty_law.py") + ":3")) << reason;  // lines 31-32: the loop
+  EXPECT_TRUE(contains(reason, law("faulty_law.py") + ":4")) << reason;  // lines 40-41: the loop
   EXPECT_TRUE(contains(reason, " in on_tick: did not return in time: interrupted here")) << reason;
   EXPECT_NEAR(run.summary["end_time_s"].get<double>(), 0.999, 1e-9);  // the 1000th tick
   fs::remove_all(dir);
@@ -123,9 +123,26 @@ TEST(WiperRunPython, AWrongReturnTypeIsAControllerFaultNamingTheMethod) {
   const auto dir = fresh_directory("python-wrong-type");
   const PythonRun run = run_python(dir, faulty("3", "1000"));
   expect_fault_kept(dir / "out", run,
-                    law("faulty_law.py") + ":28 in on_tick: it returned a str ('at rest'), not a "
+                    law("faulty_law.py") + ":37 in on_tick: it returned a str ('at rest'), not a "
                                            "wiper_control.Command",
                     3);
+  fs::remove_all(dir);
+}
+
+TEST(WiperRunPython, AHostThatEndsItselfIsAControllerFaultNamingItsExitStatus) {
+  const auto dir = fresh_directory("python-exit");
+  const PythonRun run = run_python(dir, faulty("5", "1000"));
+  expect_fault_kept(dir / "out", run, "died in on_tick: its process exited with status 3", 3);
+  fs::remove_all(dir);
+}
+
+// Python code stuck inside a C call does not run the SIGUSR1 handler: the
+// host is killed after its grace and the fault has no line to quote.
+TEST(WiperRunPython, ACallBlockedInCCodeIsKilledAfterTheGrace) {
+  const auto dir = fresh_directory("python-block-in-c");
+  const PythonRun run = run_python(dir, faulty("6", "1000", "  call_timeout_s: 0.2\n"));
+  expect_fault_kept(dir / "out", run, "did not answer on_tick within 0.2 s: its process was killed", 3);
+  EXPECT_FALSE(contains(run.summary["reason"].get<std::string>(), "it said")) << run.summary["reason"];
   fs::remove_all(dir);
 }
 
@@ -135,6 +152,14 @@ void expect_refused(const fs::path& dir, const PythonRun& run, const std::string
   EXPECT_TRUE(contains(run.result.err, (dir / "scenario-in.yaml").string() + ":" + where)) << run.result.err;
   EXPECT_TRUE(contains(run.result.err, message)) << run.result.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(WiperRunPython, AnExceptionInInitIsRefusedBeforeTheRun) {
+  const auto dir = fresh_directory("python-init");
+  const PythonRun run = run_python(dir, faulty("7", "1"));
+  expect_refused(dir, run, "4:11: controller.python: ",
+                 law("faulty_law.py") + ":25 in __init__: KeyError: 'no such law'");
+  fs::remove_all(dir);
 }
 
 TEST(WiperRunPython, AFileThatDoesNotParseIsRefusedNamingItsLine) {
@@ -157,9 +182,9 @@ TEST(WiperRunPython, AClassWithoutOnTickIsRefusedNamingTheClassAndTheMethod) {
 
 TEST(WiperRunPython, AParameterOutOfItsDeclaredRangeIsRefusedAsABuiltInsIs) {
   const auto dir = fresh_directory("python-range");
-  const PythonRun run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 7}\n");
+  const PythonRun run = run_python(dir, "  python: " + law("faulty_law.py") + "\n  parameters: {fault: 9}\n");
   // As a built-in's: at the value, the declared range.
-  expect_refused(dir, run, "5:23: controller.parameters.fault: 7 is out of range; expected a number in [0, 4]", "");
+  expect_refused(dir, run, "5:23: controller.parameters.fault: 9 is out of range; expected a number in [0, 7]", "");
   fs::remove_all(dir);
 }
 
@@ -173,7 +198,7 @@ TEST(WiperRunPython, AnUnknownParameterIsRefusedWithTheNearestDeclaredOne) {
 TEST(WiperRunPython, AnExceptionInResetIsAControllerFaultNamingTheMethod) {
   const auto dir = fresh_directory("python-reset");
   const PythonRun run = run_python(dir, faulty("4", "1"));
-  expect_fault_kept(dir / "out", run, law("faulty_law.py") + ":21 in reset: RuntimeError: reset refuses to start", 0);
+  expect_fault_kept(dir / "out", run, law("faulty_law.py") + ":30 in reset: RuntimeError: reset refuses to start", 0);
   fs::remove_all(dir);
 }
 

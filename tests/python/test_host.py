@@ -235,6 +235,15 @@ class BadInput(unittest.TestCase):
         self.assertEqual(host.tick(0.6)[0], COMMAND)  # the host still answers; the program decides
         self.assertEqual(host.quit(), 0)
 
+    def test_an_exception_in_a_helper_names_its_line_and_the_calling_method(self):
+        host = Host("raises_in_helper.py")
+        host.receive()
+        host.create()
+        host.reset()
+        self.assertEqual(self.failure(*host.impact(0.5, arm=1)),
+                         path_of("raises_in_helper.py") + ":9 in plan (called by on_impact): KeyError: 1")
+        self.assertEqual(host.quit(), 0)
+
     def test_a_wrong_return_type_fails_on_tick_naming_the_method(self):
         host = Host("wrong_return.py")
         host.receive()

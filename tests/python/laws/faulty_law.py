@@ -5,15 +5,24 @@
 #   fault 2  blocks in on_tick from the `at`-th tick on (a loop that never ends)
 #   fault 3  returns a string from on_tick from the `at`-th tick on
 #   fault 4  raises in reset
+#   fault 5  ends its own process (os._exit(3)) in on_tick from the `at`-th tick on
+#   fault 6  blocks in on_tick inside C code that never returns to the interpreter
+#   fault 7  raises in __init__
+import os
+
 from wiper_control import Command, Controller, Parameter
 
 
 class FaultyLaw(Controller):
     plants = ("wiper", "ball")
     parameters = [
-        Parameter("fault", 0.0, 0.0, 4.0, "", "which fault (see the file's header)"),
+        Parameter("fault", 0.0, 0.0, 7.0, "", "which fault (see the file's header)"),
         Parameter("at", 1000.0, 1.0, 1e9, "", "the impact or tick it happens at"),
     ]
+
+    def __init__(self):
+        if self.fault == 7:
+            raise KeyError("no such law")
 
     def reset(self, constants, t0):
         self.ticks = self.impacts = 0
@@ -32,4 +41,8 @@ class FaultyLaw(Controller):
                 pass
         if self.fault == 3 and self.ticks >= self.at:
             return "at rest"
+        if self.fault == 5 and self.ticks >= self.at:
+            os._exit(3)
+        if self.fault == 6 and self.ticks >= self.at:
+            sum(range(10**15))  # a C loop that never looks at signals (unlike time.sleep or re)
         return Command((0.0, 0.0), (0.0, 0.0), (0.0, 0.0))
