@@ -193,9 +193,10 @@ void read_estimates(const MapReader& controller, const PlantSpec& plant, Control
 }
 
 const std::vector<std::string>& controller_keys() {
-  static const std::vector<std::string> keys = {"name",       "plugin",       "python",    "class",  "isolation",
+  static const std::vector<std::string> keys = {"name",       "plugin",       "isolation",
                                                 "call_timeout_s", "parameters", "tick_s",
-                                                "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg"};
+                                                "restitution_estimate", "g_estimate_mps2", "theta_estimate_deg",
+                                                "python",     "class"};
   return keys;
 }
 
