@@ -241,6 +241,27 @@ TEST(WiperControlList, ListsAPythonControllersDeclaredParameters) {
   EXPECT_TRUE(contains(named.out, "Right (ball, square-wedge, wiper): Python controller")) << named.out;
 }
 
+// `wiper compare` runs the physics plant under the Python controller and
+// predicts each impact with the analytic models, as for a plugin (no orbit:
+// the controller is not the built-in sinusoid).
+TEST(WiperComparePython, ComparesThePhysicsPlantUnderAPythonController) {
+  const auto dir = fresh_directory("python-compare");
+  fs::create_directories(dir);
+  const auto file = dir / "compare.yaml";
+  std::ofstream(file) << "plant: {kind: wiper, backend: physics, theta_deg: 40, incline_deg: 15, restitution: 0.5, "
+                         "pivot_separation_m: 0}\n"
+                      << "controller:\n  python: " << WIPER_SOURCE_DIR << "/examples/python/period_one_sinusoid.py\n"
+                      << "  parameters: {amplitude_deg: 12, omega_radps: 8.1468}\n"
+                      << "initial: {throw: {position_m: [0.05, 0.45]}}\nstop: {impacts: 5}\n";
+  const CommandResult result =
+      run_wiper("compare " + file.string() + " --out " + (dir / "out").string() + " --no-report --no-figures");
+  EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
+  EXPECT_TRUE(contains(result.out, "exact planar  all")) << result.out;
+  EXPECT_TRUE(contains(result.out, "the controller is not the open-loop sinusoid")) << result.out;
+  EXPECT_TRUE(fs::exists(dir / "out" / "scenario.yaml"));
+  fs::remove_all(dir);
+}
+
 // A sweep's cells are scenarios like any other: the Python controller is
 // found from the base file's folder and run in each cell, and the cells
 // agree with the built-in twin's.
