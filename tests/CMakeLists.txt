@@ -75,6 +75,7 @@ foreach(malformation RANGE 1 8)
        WIPER_MALFORMED_PLUGIN_${malformation}="$<TARGET_FILE:malformed_plugin_${malformation}>")
 endforeach()
 add_subdirectory(barrier)
+add_subdirectory(python)
 
 wiper_add_test_folder(FOLDER analytic PREFIX analytic LABEL unit LIBS wiper_analytic)
 wiper_add_test_folder(FOLDER controllers PREFIX controllers LABEL unit LIBS wiper_controllers
