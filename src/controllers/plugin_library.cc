@@ -2,7 +2,6 @@
 
 #include <dlfcn.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <vector>
