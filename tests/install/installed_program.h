@@ -82,25 +82,28 @@ inline std::string plugin_path(const std::filesystem::path& build) {
   return path;
 }
 
-// Runs each scenario of `examples` (copied into the current directory) on
+// Runs each scenario of `examples` (the folder copied whole into the current
+// directory, so that a scenario's Python controller beside it comes along) on
 // `program` with the plugins of `build` found by name, and expects each to run
-// to its stop with the plugin juggling: exit 0, no fault, no lost object.
+// to its stop with its controller juggling: exit 0, no fault, no lost object.
 inline void expect_examples_run(const std::filesystem::path& program, const std::filesystem::path& examples,
                                 const std::filesystem::path& build) {
   namespace fs = std::filesystem;
   const std::string path = plugin_path(build);
   ASSERT_FALSE(path.empty()) << "examples/ built no plugin in " << build;
+  const fs::path copy = fs::absolute("examples");
+  fs::remove_all(copy);
+  fs::copy(examples, copy, fs::copy_options::recursive);
   std::vector<fs::path> scenarios;
-  for (const auto& entry : fs::recursive_directory_iterator(examples))
+  for (const auto& entry : fs::recursive_directory_iterator(copy))
     if (entry.path().extension() == ".yaml") scenarios.push_back(entry.path());
   ASSERT_FALSE(scenarios.empty()) << "examples/ holds no scenario (*.yaml)";
   ::setenv("WIPER_PLUGIN_PATH", path.c_str(), 1);
   for (const fs::path& scenario : scenarios) {
-    const std::string stem = scenario.stem().string();
-    fs::copy_file(scenario, stem + ".yaml", fs::copy_options::overwrite_existing);
-    const CommandResult result = run(program, "run " + stem + ".yaml --out " + stem + "-out --no-report");
+    const std::string out = scenario.stem().string() + "-out";
+    const CommandResult result = run(program, "run " + scenario.string() + " --out " + out + " --no-report");
     EXPECT_EQ(result.exit_code, 0) << scenario << "\n" << result.out << result.err;
-    const auto summary = nlohmann::json::parse(read_text(fs::path(stem + "-out") / "summary.json"), nullptr, false);
+    const auto summary = nlohmann::json::parse(read_text(fs::path(out) / "summary.json"), nullptr, false);
     ASSERT_TRUE(summary.is_object()) << scenario;
     const std::string outcome = summary.value("outcome", "");
     EXPECT_TRUE(outcome == "completed" || outcome == "stabilised") << scenario << ": " << outcome;
