@@ -21,7 +21,7 @@ set(WIPER_INSTALL_LIBRARY_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/wiper)
 set(WIPER_INSTALL_MODELSDIR ${CMAKE_INSTALL_DATADIR}/wiper/models)
 # Python modules (the analytic module `wiper`, the controller SDK
 # `wiper_control`): Debian's directory for its own python3.
-set(WIPER_INSTALL_PYTHONDIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+set(WIPER_INSTALL_PYTHONDIR lib/python3/dist-packages CACHE STRING
     "Where the Python modules install, relative to the prefix")
 include(cmake/WiperTarget.cmake)
 

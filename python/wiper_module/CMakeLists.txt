@@ -43,7 +43,4 @@ set_target_properties(wiper_python_module PROPERTIES
 # position-independent (no change to their numbers).
 set_property(TARGET wiper_analytic wiper_core PROPERTY POSITION_INDEPENDENT_CODE ON)
 
-if(NOT DEFINED WIPER_INSTALL_PYTHONDIR)
-  set(WIPER_INSTALL_PYTHONDIR lib/python3/dist-packages)
-endif()
 install(TARGETS wiper_python_module LIBRARY DESTINATION ${WIPER_INSTALL_PYTHONDIR})

@@ -10,11 +10,6 @@ target_link_libraries(wiper_controllers PUBLIC wiper_core wiper_controller_sdk P
 wiper_configure_target(wiper_controllers)
 wiper_include_root(wiper_controllers PUBLIC)
 
-# Python controllers (python_controller.h): the interpreter finds the pure-Python
-# wiper_control module installed beside the program, or in the source tree.
-if(NOT DEFINED WIPER_INSTALL_PYTHONDIR)
-  set(WIPER_INSTALL_PYTHONDIR lib/python3/dist-packages)
-endif()
 target_compile_definitions(wiper_controllers PRIVATE
   WIPER_INSTALL_PYTHONDIR="${WIPER_INSTALL_PYTHONDIR}"
   WIPER_SOURCE_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")

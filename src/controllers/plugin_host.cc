@@ -10,6 +10,7 @@
 
 #include "controllers/plugin_host_process.h"
 #include "controllers/plugin_host_protocol.h"
+#include "core/installed_files.h"
 #include "core/parameter_error.h"
 
 namespace wiper::controllers {
@@ -283,12 +284,11 @@ std::string find_plugin_host_executable() {
     throw ParameterError("WIPER_PLUGIN_HOST", given, "the path of the " + std::string(kName) + " executable",
                          "not an executable file");
   }
-  std::error_code error;
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
+  const fs::path self = executable_directory();
   std::vector<fs::path> candidates;
-  if (!error) {
-    candidates.push_back(self.parent_path() / kName);
-    candidates.push_back((self.parent_path() / ".." / "libexec" / "wiper" / kName).lexically_normal());
+  if (!self.empty()) {
+    candidates.push_back(self / kName);
+    candidates.push_back((self / ".." / "libexec" / "wiper" / kName).lexically_normal());
   }
   std::string looked;
   for (const fs::path& candidate : candidates) {

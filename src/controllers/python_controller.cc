@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/installed_files.h"
 #include "core/parameter_error.h"
 
 namespace wiper::controllers {
@@ -43,9 +44,8 @@ std::string python_literal(const std::string& text) {
 
 std::string find_wiper_control_directory() {
   std::vector<fs::path> candidates;
-  std::error_code error;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
-  if (!error) candidates.push_back((executable.parent_path() / ".." / WIPER_INSTALL_PYTHONDIR).lexically_normal());
+  if (const fs::path self = executable_directory(); !self.empty())
+    candidates.push_back((self / ".." / WIPER_INSTALL_PYTHONDIR).lexically_normal());
   candidates.emplace_back(WIPER_SOURCE_PYTHON_DIR);
   std::string looked;
   for (const fs::path& candidate : candidates) {

@@ -12,9 +12,6 @@ foreach(suite parity errors maps docs)
   set_tests_properties(python_module.${suite} PROPERTIES LABELS e2e ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:wiper_python_module>;WIPER_EXECUTABLE=$<TARGET_FILE:wiper>")
 endforeach()
-if(NOT DEFINED WIPER_INSTALL_PYTHONDIR)
-  set(WIPER_INSTALL_PYTHONDIR lib/python3/dist-packages)
-endif()
 # cmake --install into a temporary prefix, then import from P/${WIPER_INSTALL_PYTHONDIR}.
 add_test(NAME python_module.installed_import
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
