@@ -27,17 +27,20 @@ std::string law(const std::string& name) { return std::string(WIPER_SOURCE_DIR) 
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-TEST(WiperRunPython, TheExampleLawGivesTheImpactsOfItsBuiltInTwin) {
-  const auto dir = fresh_directory("python-twin");
+// Runs examples/python/<law>.yaml and its built-in twin <law>_builtin.yaml and
+// expects the same `count` true impacts, on the same arms, at times within
+// 1e-12 s: the Python law's arithmetic is the built-in's, in the same order.
+void expect_twin_impacts(const fs::path& dir, const std::string& law, std::size_t count) {
   const std::string examples = std::string(WIPER_SOURCE_DIR) + "/examples/python/";
-  for (const char* name : {"period_one_sinusoid", "period_one_sinusoid_builtin"}) {
+  const std::string twin = law + "_builtin";
+  for (const std::string& name : {law, twin}) {
     const CommandResult result =
         run_wiper("run " + examples + name + ".yaml --out " + (dir / name).string());
     ASSERT_EQ(result.exit_code, 0) << name << ": " << result.out << result.err;
   }
-  const auto python = true_impacts(dir / "period_one_sinusoid");
-  const auto builtin = true_impacts(dir / "period_one_sinusoid_builtin");
-  ASSERT_EQ(python.size(), 200u);
+  const auto python = true_impacts(dir / law);
+  const auto builtin = true_impacts(dir / twin);
+  ASSERT_EQ(python.size(), count);
   ASSERT_EQ(builtin.size(), python.size());
   double largest = 0;
   for (std::size_t k = 0; k < python.size(); ++k) {
@@ -45,8 +48,22 @@ TEST(WiperRunPython, TheExampleLawGivesTheImpactsOfItsBuiltInTwin) {
     largest = std::max(largest, std::abs(python[k].t_s - builtin[k].t_s));
   }
   EXPECT_LE(largest, 1e-12) << "the largest difference of the impact times, s";
-  const std::string resolved = read_text(dir / "period_one_sinusoid" / "scenario.yaml");
-  EXPECT_TRUE(contains(resolved, "python: \"" + examples + "period_one_sinusoid.py\"")) << resolved;
+  const std::string resolved = read_text(dir / law / "scenario.yaml");
+  EXPECT_TRUE(contains(resolved, "python: \"" + examples + law + ".py\"")) << resolved;
+}
+
+TEST(WiperRunPython, TheExampleLawGivesTheImpactsOfItsBuiltInTwin) {
+  const auto dir = fresh_directory("python-twin");
+  expect_twin_impacts(dir, "period_one_sinusoid", 200);
+  fs::remove_all(dir);
+}
+
+// A feedback law: deadbeat.py reads the measured impacts (on_impact) through a
+// sensor that is late, misses impacts and makes spurious ones, and still gives
+// the built-in deadbeat's impacts.
+TEST(WiperRunPython, TheExampleFeedbackLawGivesTheImpactsOfItsBuiltInTwin) {
+  const auto dir = fresh_directory("python-feedback-twin");
+  expect_twin_impacts(dir, "deadbeat", 200);
   fs::remove_all(dir);
 }
 
