@@ -89,7 +89,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 # Warnings are errors in the project's own code (never in dependencies).
 configure=(cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" -DWIPER_WERROR=ON)
 if [ "$mode" = tests ]; then
-  "${configure[@]}" -DWIPER_BUILD_TESTS=ON -DWIPER_BUILD_BENCH=ON >/dev/null
+  "${configure[@]}" -DWIPER_BUILD_TESTS=ON -DWIPER_BUILD_BENCH=ON -DWIPER_REQUIRE_PYTHON_MODULE=ON >/dev/null
   cmake --build build -j "$jobs"
 else
   # A fresh build directory is configured without the tests and benchmarks (so

@@ -2,6 +2,9 @@
 # src/analytic from Python, through pybind11. Built only when Debian's
 # pybind11-dev (and python3-dev) are installed; the program does not need it.
 option(WIPER_BUILD_PYTHON_MODULE "Build the Python module wiper when pybind11 is found" ON)
+# The tests' setup (scripts/setup.sh tests) installs pybind11 and asks for the
+# module, so that its tests cannot silently drop out of the suite.
+option(WIPER_REQUIRE_PYTHON_MODULE "Fail the configuration when the Python module cannot be built" OFF)
 if(NOT WIPER_BUILD_PYTHON_MODULE)
   return()
 endif()
@@ -20,6 +23,9 @@ if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  if(WIPER_REQUIRE_PYTHON_MODULE)
+    message(FATAL_ERROR "wiper: the Python module cannot be built: install python3-dev and pybind11-dev (scripts/setup.sh tests)")
+  endif()
   message(STATUS "wiper: the Python module is not built (needs python3-dev and pybind11-dev)")
   return()
 endif()
