@@ -11,23 +11,14 @@
 #include "analytic/wedge_orbits.h"
 #include "core/parameter_error.h"
 #include "core/units.h"
+#include "wedge_test_models.h"
 
 namespace wiper::analytic {
 namespace {
 
 constexpr double kOmega = 1.1 * kPi;
 
-PlanarModel planar(double theta_deg, double e, double pivot_separation_m = 0.0,
-                   double puck_radius_m = 0.0, double arm_length_m = 1.2) {
-  PlanarModel model;
-  model.geometry.theta_rad = deg_to_rad(theta_deg);
-  model.geometry.pivot_separation_m = pivot_separation_m;
-  model.geometry.puck_radius_m = puck_radius_m;
-  model.geometry.edge_length_m = arm_length_m;
-  model.restitution = e;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+using test::wiper_planar;
 
 SinusoidalOrbit map_orbit(const PlanarModel& model, OrbitLabel label, double amplitude_deg) {
   return sinusoidal_orbit(wedge_model_of(model), Actuation::kRotational, label,
@@ -38,7 +29,7 @@ SinusoidalOrbit map_orbit(const PlanarModel& model, OrbitLabel label, double amp
 // map's linearisation there: a small perturbation, iterated through the exact
 // model itself, follows J^k to first order.
 TEST(PlanarOrbit, FixedPointAndJacobianMatchTheIteratedModel) {
-  const PlanarModel model = planar(40.0, 0.7, 0.10, 0.03);
+  const PlanarModel model = wiper_planar(40.0, 0.7, 0.10, 0.03);
   const PlanarFixedPoint fixed = planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega);
   ASSERT_EQ(fixed.spectrum.verdict, Verdict::kExponentiallyStable) << fixed.spectrum.spectral_radius;
   const PlanarReturnMap map(model, map_orbit(model, {1, 1}, 9.0));
@@ -60,7 +51,7 @@ TEST(PlanarOrbit, FixedPointAndJacobianMatchTheIteratedModel) {
 // A point puck on one pivot: at mu = 0 the exact model sees B~'s edge and edge
 // velocity, so B~'s fixed point is the exact one; only the Jacobian differs.
 TEST(PlanarOrbit, PointPuckOnOnePivotHasBTildesFixedPoint) {
-  const PlanarModel model = planar(40.0, 0.7);
+  const PlanarModel model = wiper_planar(40.0, 0.7);
   const PlanarFixedPoint fixed = planar_fixed_point(model, {1, 1}, deg_to_rad(9.0), kOmega);
   EXPECT_LT((fixed.x - fixed.map_x).norm() / fixed.map_x.norm(), 1e-9);
   EXPECT_TRUE(fixed.continuation.empty());
@@ -69,7 +60,7 @@ TEST(PlanarOrbit, PointPuckOnOnePivotHasBTildesFixedPoint) {
 
 // The period-two (2, 1) orbit: two impacts per return.
 TEST(PlanarOrbit, PeriodTwoFixedPoint) {
-  const PlanarModel model = planar(43.0, 0.5);
+  const PlanarModel model = wiper_planar(43.0, 0.5);
   // The lab's frequency: at 1.1 pi rad/s the orbit's impacts lie beyond 1.2 m arms.
   const PlanarFixedPoint fixed = planar_fixed_point(model, {2, 1}, deg_to_rad(7.6), 6.4);
   EXPECT_EQ(fixed.steps, 2);
@@ -87,7 +78,7 @@ TEST(PlanarOrbit, PeriodTwoFixedPoint) {
 TEST(PlanarOrbit, SpectralRadiusApproachesBTildesAsTheAmplitudeFalls) {
   std::vector<double> gaps, amplitudes, ratios;
   for (double one_minus_e : {0.2, 0.1, 0.05, 0.025}) {
-    const PlanarModel model = planar(40.0, 1.0 - one_minus_e);
+    const PlanarModel model = wiper_planar(40.0, 1.0 - one_minus_e);
     const WedgeModel wedge = wedge_model_of(model);
     const double amplitude =
         1.5 * minimum_amplitude(wedge, Actuation::kRotational, {1, 1}, kOmega);
@@ -115,14 +106,14 @@ TEST(PlanarOrbit, SpectralRadiusApproachesBTildesAsTheAmplitudeFalls) {
 // Bad requests name the amplitude: no B~ orbit there, or Newton fails (arms
 // too short to hold the orbit: the puck flies over their ends).
 TEST(PlanarOrbit, RefusalsNameTheAmplitudeAndWhatWasTried) {
-  const PlanarModel model = planar(40.0, 0.7);
+  const PlanarModel model = wiper_planar(40.0, 0.7);
   try {
     planar_fixed_point(model, {1, 1}, deg_to_rad(0.5), kOmega);
     FAIL() << "accepted an amplitude below the existence limit";
   } catch (const ParameterError& error) {
     EXPECT_EQ(error.name(), "amplitude_deg");
   }
-  const PlanarModel short_arms = planar(40.0, 0.7, 0.0, 0.0, 0.2);
+  const PlanarModel short_arms = wiper_planar(40.0, 0.7, 0.0, 0.0, 0.2);
   try {
     planar_fixed_point(short_arms, {1, 1}, deg_to_rad(9.0), kOmega);
     FAIL() << "found an orbit beyond the arms' ends";

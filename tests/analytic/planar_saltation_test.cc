@@ -14,23 +14,14 @@
 #include "analytic/planar_projection.h"
 #include "analytic/wedge_orbits.h"
 #include "core/units.h"
+#include "wedge_test_models.h"
 
 namespace wiper::analytic {
 namespace {
 
 constexpr double kOmega = 1.1 * kPi;
 
-PlanarModel planar(double theta_deg, double e, double pivot_separation_m, double puck_radius_m,
-                   double arm_length_m) {
-  PlanarModel model;
-  model.geometry.theta_rad = deg_to_rad(theta_deg);
-  model.geometry.pivot_separation_m = pivot_separation_m;
-  model.geometry.puck_radius_m = puck_radius_m;
-  model.geometry.edge_length_m = arm_length_m;
-  model.restitution = e;
-  model.g_mps2 = table_gravity(deg_to_rad(15.0));
-  return model;
-}
+using test::wiper_planar;
 
 struct Case {
   std::string name;
@@ -60,11 +51,11 @@ void expect_limit_of_differences(const PlanarReturnMap& map, const Eigen::Vector
 }
 
 TEST(PlanarSaltation, IsTheLimitOfCentralDifferencesAtFixedPointsAndEdges) {
-  const PlanarModel machine_40_05 = planar(40.0, 0.5, 0.10, 0.03, 100.0);
-  const PlanarModel point_30_05 = planar(30.0, 0.5, 0.0, 0.0, 100.0);
+  const PlanarModel machine_40_05 = wiper_planar(40.0, 0.5, 0.10, 0.03, 100.0);
+  const PlanarModel point_30_05 = wiper_planar(30.0, 0.5, 0.0, 0.0, 100.0);
   const Case cases[] = {
-      {"machine, theta 40, e 0.7, A 9", planar(40.0, 0.7, 0.10, 0.03, 1.2), {1, 1}, 9.0, kOmega, true},
-      {"point puck, period two, theta 43, e 0.5, A 7.6", planar(43.0, 0.5, 0.0, 0.0, 1.2), {2, 1}, 7.6,
+      {"machine, theta 40, e 0.7, A 9", wiper_planar(40.0, 0.7, 0.10, 0.03, 1.2), {1, 1}, 9.0, kOmega, true},
+      {"point puck, period two, theta 43, e 0.5, A 7.6", wiper_planar(43.0, 0.5, 0.0, 0.0, 1.2), {2, 1}, 7.6,
        6.4, true},
       // Either side of the machine's upper edge at theta 40, e 0.5 (17.522 deg).
       {"machine, theta 40, e 0.5, A 17.5", machine_40_05, {1, 1}, 17.5, kOmega, true},
@@ -100,7 +91,7 @@ TEST(PlanarSaltation, IsTheLimitOfCentralDifferencesAtFixedPointsAndEdges) {
 // The closed form is the return map's derivative anywhere, not just on the
 // orbit: 5% off the fixed point the puck's impacts are elsewhere on the arms.
 TEST(PlanarSaltation, IsTheLimitOfCentralDifferencesAwayFromTheOrbit) {
-  const PlanarModel model = planar(40.0, 0.7, 0.10, 0.03, 1.2);
+  const PlanarModel model = wiper_planar(40.0, 0.7, 0.10, 0.03, 1.2);
   const PlanarReturnMap map(model, sinusoidal_orbit(wedge_model_of(model), Actuation::kRotational,
                                                     {1, 1}, deg_to_rad(9.0), kOmega));
   const Eigen::Vector4d off = map.map_fixed_point() + 0.05 * map.scale() * Eigen::Vector4d(1, -1, 0.5, 1);
@@ -111,7 +102,7 @@ TEST(PlanarSaltation, IsTheLimitOfCentralDifferencesAwayFromTheOrbit) {
 // The flight's Jacobian is exact: a perturbation (dp, dv) at the start is
 // (dp + tau dv, dv) tau seconds later, whatever the gravity.
 TEST(PlanarSaltation, FlightJacobianIsTheBallisticFlowsDerivative) {
-  const PlanarModel model = planar(40.0, 0.7, 0.10, 0.03, 1.2);
+  const PlanarModel model = wiper_planar(40.0, 0.7, 0.10, 0.03, 1.2);
   PlanarState start;
   start.position = {0.1, 0.8};
   start.velocity = {-1.0, 0.5};

@@ -1,7 +1,7 @@
 # The installed tree, end to end (label e2e): ctest installs the build once per
 # run into build/tests/install/prefix (fixture install.into_prefix), builds
-# projects that know only that prefix against it (tests/install/consumer, and
-# examples/ when the tree has it), and the tests run the installed program
+# projects that know only that prefix against it (tests/install/consumer and
+# examples/), and the tests run the installed program
 # from a directory outside the source tree. The Debian package (label long):
 # cpack -G DEB once (fixture install.debian_package), then its checks.
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
@@ -28,18 +28,13 @@ set_tests_properties(install.build_consumer PROPERTIES LABELS e2e FIXTURES_REQUI
 # One chain (installed, consumer built, examples built): the tests name only
 # its last fixture (gtest_discover_tests takes one value a property), and
 # ctest runs the ones it requires before it.
-set(last_fixture wiper_consumer_built)
 set(examples_source ${PROJECT_SOURCE_DIR}/examples)
-if(EXISTS ${examples_source}/CMakeLists.txt)
-  add_test(NAME install.build_examples
-           COMMAND ${CMAKE_COMMAND} -DSOURCE=${examples_source} -DBINARY=${examples_build}
-                   ${against_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_prefix.cmake)
-  set_tests_properties(install.build_examples PROPERTIES LABELS e2e FIXTURES_REQUIRED wiper_consumer_built
-                       FIXTURES_SETUP wiper_examples_built)
-  set(last_fixture wiper_examples_built)
-else()
-  set(examples_source "")
-endif()
+add_test(NAME install.build_examples
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${examples_source} -DBINARY=${examples_build}
+                 ${against_prefix} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_prefix.cmake)
+set_tests_properties(install.build_examples PROPERTIES LABELS e2e FIXTURES_REQUIRED wiper_consumer_built
+                     FIXTURES_SETUP wiper_examples_built)
+set(last_fixture wiper_examples_built)
 
 add_executable(install_installed_tree_test installed_tree_test.cc)
 target_link_libraries(install_installed_tree_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -136,14 +136,12 @@ TEST(DebianPackage, InstallsRunsAndRemovesInAThrowawayRoot) {
   // The example plugins, built against the package's SDK, run by its program
   // through its plugin host.
   const fs::path examples = WIPER_EXAMPLES_SOURCE;
-  if (!examples.empty()) {
-    const CommandResult built =
-        shell("cmake -DSOURCE=" + examples.string() + " -DBINARY=" WIPER_PACKAGE_EXAMPLES_BUILD " -DPREFIX=" +
-              (root / "usr").string() + " -DCOMPILER=" WIPER_CONSUMER_COMPILER " -DLAUNCHER=" WIPER_CONSUMER_LAUNCHER
-              " -P " WIPER_SOURCE_DIR "/tests/install/build_against_prefix.cmake");
-    ASSERT_EQ(built.exit_code, 0) << built.out << built.err;
-    expect_examples_run(program, examples, WIPER_PACKAGE_EXAMPLES_BUILD);
-  }
+  const CommandResult built =
+      shell("cmake -DSOURCE=" + examples.string() + " -DBINARY=" WIPER_PACKAGE_EXAMPLES_BUILD " -DPREFIX=" +
+            (root / "usr").string() + " -DCOMPILER=" WIPER_CONSUMER_COMPILER " -DLAUNCHER=" WIPER_CONSUMER_LAUNCHER
+            " -P " WIPER_SOURCE_DIR "/tests/install/build_against_prefix.cmake");
+  ASSERT_EQ(built.exit_code, 0) << built.out << built.err;
+  expect_examples_run(program, examples, WIPER_PACKAGE_EXAMPLES_BUILD);
 
   const CommandResult remove = shell(dpkg + "-r wiper");
   EXPECT_EQ(remove.exit_code, 0) << remove.out << remove.err;

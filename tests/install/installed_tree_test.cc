@@ -140,7 +140,6 @@ TEST(PackageConsumer, AnalyticLibraryGivesTheProgramsNumbers) {
 // libexec/wiper), to its stop.
 TEST(InstalledExamples, ScenariosRunWithThePluginsBuiltAgainstThePrefix) {
   const fs::path examples = WIPER_EXAMPLES_SOURCE;
-  if (examples.empty()) GTEST_SKIP() << "no examples/ in this tree";
   EXPECT_TRUE(fs::is_regular_file(kPrefix / "libexec" / "wiper" / "wiper-plugin-host"));
   EXPECT_TRUE(fs::is_regular_file(kPrefix / "include" / "wiper" / "controller_abi.h"));
   outside_directory("examples");
